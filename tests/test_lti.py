@@ -213,3 +213,127 @@ def test_h2_rational_matches_the_modal_lyapunov_solution():
     batch = _lti.h2_rational(np.array([[1.0], [2.0]]), np.array([[1.0, 2.0], [1.0, 4.0]]))
     np.testing.assert_allclose(batch, [0.25, 0.5])
     assert np.isnan(_lti.h2_rational([1.0], [1.0, 0.0, 4.0]))  # undamped: not stable
+
+
+def _random_poly(rng, n):
+    """A stable real polynomial of degree n whose roots span four decades."""
+    k = n // 2
+    roots = list(-rng.uniform(0.05, 3, n - 2 * k) * 10 ** rng.uniform(-1, 3, n - 2 * k))
+    for _ in range(k):
+        wn, z = 10 ** rng.uniform(-0.5, 2.8), rng.uniform(0.05, 1)
+        im = wn * np.sqrt(1 - z * z)
+        roots += [complex(-z * wn, im), complex(-z * wn, -im)]
+    return np.poly(roots).real * rng.uniform(0.1, 10)
+
+
+@pytest.mark.parametrize("name", ["Wk", "We", "Wd", "Wc", "Wf", "Wj"])
+def test_h2_weighted_matches_the_routh_table_of_the_cascade(name):
+    """The positive-real part at the filter's poles (no cascade) against Astrom's recursion on
+    the product polynomials N Wn / D Wd, for random stable N/D of order 1-8 and every ISO 2631-1
+    weighting; batched, and along another axis."""
+    from ride import comfort
+
+    wn, wd = comfort.weighting_polynomials(name)
+    kernel = _lti.weight_kernel(wn, wd)
+    rng = np.random.default_rng(11)
+    worst = 0.0
+    for _ in range(120):
+        n = int(rng.integers(1, 9))
+        den = _random_poly(rng, n)
+        num = rng.normal(size=int(rng.integers(1, n + 1)))
+        want = float(_lti.h2_rational(np.polymul(num, wn), np.polymul(den, wd)))
+        worst = max(worst, abs(float(_lti.h2_weighted(num, den, kernel)) / want - 1))
+    assert worst < 1e-9
+    dens = np.stack([_random_poly(rng, 4) for _ in range(5)])
+    nums = rng.normal(size=(5, 3))
+    batch = _lti.h2_weighted(nums.T, dens.T, kernel, axis=0)
+    one = [float(_lti.h2_weighted(a, b, kernel)) for a, b in zip(nums, dens, strict=True)]
+    np.testing.assert_allclose(batch, one, rtol=1e-13)
+
+
+def test_h2_weighted_against_quadrature_and_its_stability_test():
+    """Against quad of |N/D|^2 |W|^2, and NaN exactly where D has a root with Re >= 0 (the
+    Hurwitz pivots), over random polynomials of degree 1-8 against numpy's roots."""
+    kernel = _lti.weight_kernel([2.0, 0.0], [1.0, 3.0, 5.0])  # W = 2s / (s^2 + 3s + 5)
+    num, den = [1.0, 2.0], [1.0, 1.5, 7.0, 2.0]
+
+    def integrand(w):
+        s = 1j * w
+        return abs(np.polyval(num, s) / np.polyval(den, s) * kernel(s)) ** 2
+
+    ref = 2 * quad(integrand, 0, np.inf, limit=500, epsabs=0, epsrel=1e-12)[0] / (2 * np.pi)
+    assert float(_lti.h2_weighted(num, den, kernel)) == pytest.approx(ref, rel=1e-9)
+    rng = np.random.default_rng(3)
+    for n in range(1, 9):
+        den = rng.normal(size=(400, n + 1))
+        den[::2] = [_random_poly(rng, n) * rng.choice([-1.0, 1.0]) for _ in range(200)]
+        got = _lti.h2_weighted(rng.normal(size=(400, n)), den, kernel)
+        stable = np.array([np.all(np.roots(p).real < 0) for p in den])
+        assert np.array_equal(np.isnan(got), ~stable)
+        assert np.all(got[stable] > 0)
+
+
+def test_weight_kernel_refuses_what_the_residue_sums_cannot_take():
+    with pytest.raises(ParameterError, match="strictly proper"):
+        _lti.weight_kernel([1.0, 0.0], [1.0, 1.0])
+    with pytest.raises(ParameterError, match="distinct"):
+        _lti.weight_kernel([1.0], [1.0, 2.0, 1.0])  # (s + 1)^2
+    with pytest.raises(ParameterError, match="stable"):
+        _lti.weight_kernel([1.0], [1.0, -1.0])
+    k = _lti.weight_kernel([1.0, 0.0], [1.0, 3.0, 2.0])  # s / ((s + 1)(s + 2))
+    np.testing.assert_allclose(np.sort(k.poles.real), [-2.0, -1.0])
+    s = np.array([0.3 + 2j, -0.7j])
+    back = np.sum(k.residues / (s[:, None] - k.poles), axis=-1)  # the partial fractions
+    np.testing.assert_allclose(back, k(s), rtol=1e-13)
+
+
+def test_weighted_white_velocity_variance_matches_the_cascade():
+    """The filter's poles and residues in the modal sums against its states cascaded with the
+    system (the exact route of round 2), with delays, steps (H_i(0) != 0) and a velocity
+    feedthrough; and several outputs sharing one eigen-decomposition give the same numbers."""
+    from ride import comfort
+
+    rng = np.random.default_rng(8)
+    M, C, K, F0, F1 = _random_stable(rng, 40, 4, 2)
+    A, B = _lti.second_order(M, C, K, F0, F1)
+    tau = np.broadcast_to([[0.0, 0.1], [0.0, 0.4], [0.3, 0.0]], (40, 3, 2))  # three "speeds"
+    outs = []
+    for name in ("Wk", "We"):
+        wn, wd = comfort.weighting_polynomials(name)
+        kernel = _lti.weight_kernel(wn, wd)
+        Aw, Bw, cw, dw = comfort.weighting_state_space(name)
+        c = rng.normal(size=(40, 4))
+        d = rng.normal(size=(40, 2))
+        e = rng.normal(size=(40, 2))
+        Ac, Bc, cc, dc, ec = _lti.cascade(A, B, c, d, Aw, Bw, cw, dw, e)
+        want = _lti.white_velocity_variance(Ac, Bc, cc, dc, tau, ec)
+        got = _lti.white_velocity_variance(A, B, c, d, tau, e, weight=kernel)
+        np.testing.assert_allclose(got, want, rtol=1e-8)
+        outs.append(((c, d, e, kernel), got))
+    both = _lti.white_velocity_variances(A, B, [o for o, _ in outs], tau)
+    for x, (_, got) in zip(both, outs, strict=True):
+        np.testing.assert_allclose(x, got, rtol=1e-13)
+    with pytest.raises(ParameterError, match="W\\(0\\) = 0"):
+        _lti.white_velocity_variance(A, B, c, d, tau, weight=_lti.weight_kernel([1.0], [1, 1]))
+
+
+def test_h2_weighted_hands_cancelling_sums_to_the_routh_table(monkeypatch):
+    """A system far faster than the filter (poles at 100-300 rad/s through Wf's 0.1-0.6 Hz):
+    the residue terms cancel, the guard sends it to the cascade's Routh table, and the value
+    is that table's; a slow system next to it keeps the residue route."""
+    from ride import comfort
+
+    kernel = _lti.weight_kernel(*comfort.weighting_polynomials("Wf"))
+    fast = np.poly([-100.0, -150 + 200j, -150 - 200j, -300.0]).real
+    slow = np.poly([-1.0, -0.5 + 2j, -0.5 - 2j, -3.0]).real
+    num = np.array([[1.0, 2.0, 3.0], [1.0, 2.0, 3.0]])
+    calls = []
+    real = _lti._h2_cascade
+    monkeypatch.setattr(_lti, "_h2_cascade", lambda *a: calls.append(int(np.sum(a[3]))) or real(*a))
+    got = _lti.h2_weighted(num, np.stack([fast, slow]), kernel)
+    assert calls == [1]  # only the fast one
+    wn, wd = kernel.num, kernel.den
+    want = [
+        float(_lti.h2_rational(np.polymul(num[0], wn), np.polymul(p, wd))) for p in (fast, slow)
+    ]
+    np.testing.assert_allclose(got, want, rtol=1e-10)

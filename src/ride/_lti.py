@@ -33,6 +33,7 @@ from .errors import ParameterError
 
 __all__ = [
     "Modes",
+    "WeightKernel",
     "cascade",
     "cross_gramian",
     "discretize",
@@ -41,13 +42,16 @@ __all__ = [
     "freqresp",
     "h2_norm_squared",
     "h2_rational",
+    "h2_weighted",
     "lyapunov",
     "modes",
     "residues",
     "second_order",
     "second_order_output",
     "tf2ss",
+    "weight_kernel",
     "white_velocity_variance",
+    "white_velocity_variances",
 ]
 
 _TWO_PI = 2.0 * np.pi
@@ -376,7 +380,7 @@ def h2_norm_squared(A, B, c):
     return np.einsum("...i,...ij,...j->...", c, X, c)
 
 
-def h2_rational(num, den):
+def h2_rational(num, den, *, axis=-1):
     """``(1/2 pi) int |N(jw) / D(jw)|^2 dw`` of a stable, strictly proper rational function,
     batched over the coefficient arrays, without roots or eigenvalues.
 
@@ -395,6 +399,7 @@ def h2_rational(num, den):
     ----------
     num : array (..., <= n): descending coefficients of ``N`` (degree < n)
     den : array (..., n + 1): descending coefficients of ``D``
+    axis : int: the coefficient axis of both (default the last)
 
     Examples
     --------
@@ -403,8 +408,8 @@ def h2_rational(num, den):
     >>> round(float(h2_rational([1.0], [1.0, 4.0, 6.0, 4.0, 1.0])), 12)   # 1/(s+1)^4: 5/32
     0.15625
     """
-    den = np.asarray(den, dtype=float)
-    num = np.asarray(num, dtype=float)
+    den = np.moveaxis(np.asarray(den, dtype=float), axis, -1)
+    num = np.moveaxis(np.asarray(num, dtype=float), axis, -1)
     n = den.shape[-1] - 1
     if num.shape[-1] > n:
         raise ParameterError("h2_rational: the rational function must be strictly proper")
@@ -442,7 +447,180 @@ def h2_rational(num, den):
     return np.where(stable, out, np.nan)
 
 
-def white_velocity_variance(A, B, c, d, delays, e=None):
+@dataclasses.dataclass(frozen=True)
+class WeightKernel:
+    """A fixed, stable, strictly proper filter ``W = num / den`` with distinct poles, as the
+    exact variances need it: ``poles`` ``q_m`` and ``residues`` ``rho_m`` (``W(s) = sum_m
+    rho_m / (s - q_m)``); for :func:`h2_weighted` the ``points`` ``-q_m`` (one of each
+    conjugate pair) and ``weights`` ``2 rho_m W(-q_m)`` (doubled for a pair). Made by
+    :func:`weight_kernel`."""
+
+    num: np.ndarray
+    den: np.ndarray
+    poles: np.ndarray
+    residues: np.ndarray
+    points: np.ndarray
+    weights: np.ndarray
+
+    def __call__(self, s):
+        """``W(s)`` at complex ``s`` (any shape)."""
+        return np.polyval(self.num, s) / np.polyval(self.den, s)
+
+
+def weight_kernel(num, den):
+    """The :class:`WeightKernel` of the filter ``W = num / den`` (descending coefficients).
+
+    Its poles must be distinct (each section of an ISO 2631-1 weighting has its own) and in
+    the left half-plane, and ``W`` strictly proper; otherwise a ParameterError.
+
+    >>> k = weight_kernel([1.0], [1.0, 1.0])      # 1/(s+1): one real pole
+    >>> k.points.real.tolist(), k.weights.real.tolist()
+    ([1.0], [1.0])
+    """
+    num = np.trim_zeros(np.atleast_1d(np.asarray(num, dtype=float)), "f")
+    den = np.trim_zeros(np.atleast_1d(np.asarray(den, dtype=float)), "f")
+    if num.size >= den.size:
+        raise ParameterError("weight_kernel: the filter must be strictly proper")
+    q = np.roots(den)
+    gap = np.abs(q[:, None] - q[None, :])[~np.eye(q.size, dtype=bool)]
+    if q.size > 1 and np.min(gap) <= 1e-6 * np.max(np.abs(q)):
+        raise ParameterError("weight_kernel: the filter's poles must be distinct")
+    if np.any(q.real >= 0):
+        raise ParameterError("weight_kernel: the filter must be stable")
+    real = np.abs(q.imag) <= 1e-12 * np.abs(q)
+    q = np.where(real, q.real, q)
+    rho = np.polyval(num, q) / np.polyval(np.polyder(den), q)
+    kappa = 2.0 * rho * np.polyval(num, -q) / np.polyval(den, -q)
+    keep = (q.imag > 0) | real  # one of each pair: the other gives the conjugate term
+    return WeightKernel(
+        num=num,
+        den=den,
+        poles=q,
+        residues=rho,
+        points=-q[keep],
+        weights=np.where(real[keep], 1.0, 2.0) * kappa[keep],
+    )
+
+
+def h2_weighted(num, den, kernel, *, axis=-1):
+    """``(1/2 pi) int |N(jw) / D(jw)|^2 |W(jw)|^2 dw`` of a stable, strictly proper ``N / D``
+    through the fixed filter ``W`` of ``kernel`` (:func:`weight_kernel`), batched, without the
+    roots of ``D`` and without a Routh table of the cascade.
+
+    With ``H = N / D``, split ``H(s) H(-s) = Z(s) + Z(-s)`` with ``Z = N_Z / D`` (the
+    positive-real part: ``N_Z(s) D(-s) + N_Z(-s) D(s) = N(s) N(-s)``, ``n`` linear equations in
+    the coefficients of ``N_Z`` whose matrix is the Hurwitz matrix of ``D``, solved without
+    pivoting: its pivots are nonzero when ``D`` is stable). By symmetry the integral is twice
+    ``(1/2 pi j) int Z(s) W(s) W(-s) ds`` along the imaginary axis; ``Z W`` has its poles in the
+    left half-plane and ``W(-s)`` at ``-q_m``, so closing the path to the right gives
+    ``sum_m 2 rho_m W(-q_m) Z(-q_m)`` (``rho_m`` the residues of ``W``): the cost is the
+    ``n x n`` system and ``Z`` at the filter's few poles, not an ``(n + order of W)``-order
+    Routh table. NaN where ``D`` is not stable (the Routh test of ``D``).
+
+    Parameters
+    ----------
+    num : array: coefficients of ``N``, descending along ``axis`` (degree < n)
+    den : array: coefficients of ``D``, descending along ``axis`` (degree n)
+    kernel : WeightKernel
+
+    Examples
+    --------
+    >>> k = weight_kernel([1.0], [1.0, 1.0])              # W = 1/(s+1)
+    >>> float(h2_weighted([1.0], [1.0, 1.0], k))          # 1/(s+1)^2: 1/4
+    0.25
+    >>> round(float(h2_rational([1.0], [1.0, 3.0, 3.0, 1.0])), 12)   # 1/(s+1)^3: 3/16
+    0.1875
+    """
+    den = np.moveaxis(np.asarray(den, dtype=float), axis, 0)
+    num = np.moveaxis(np.asarray(num, dtype=float), axis, 0)
+    n, m = den.shape[0] - 1, num.shape[0]
+    if m > n:
+        raise ParameterError("h2_weighted: the rational function must be strictly proper")
+    shape = np.broadcast_shapes(den.shape[1:], num.shape[1:])
+    d = [np.broadcast_to(den[n - i], shape) for i in range(n + 1)]  # ascending d_i
+    b = [num[m - 1 - i] for i in range(m)]  # ascending b_i (b_i = 0 for i >= m)
+    # the equations, one per power s^{2k}: sum_i M[k, i] z_i = r_k with M[k, i] = (-1)^i d_{2k-i}
+    # (N_Z(s) D(-s) + N_Z(-s) D(s) over 2) and r_k that coefficient of N(s) N(-s) / 2; only the
+    # structural nonzeros are kept (M is banded: i in [2k - n, 2k])
+    M = {}
+    for k in range(n):  # over the order, not the data
+        for i in range(max(0, 2 * k - n), min(n, 2 * k + 1)):
+            M[k, i] = -d[2 * k - i] if i % 2 else d[2 * k - i]
+    r = [np.zeros(shape) for _ in range(n)]
+    for i in range(m):  # i <= j, i + j even: (-1)^j b_i b_j, counted twice when i < j
+        for j in range(i, m, 2):
+            r[(i + j) // 2] = r[(i + j) // 2] + ((0.5 if i == j else 1.0) * (-1) ** j) * (
+                b[i] * b[j]
+            )
+    with np.errstate(divide="ignore", invalid="ignore", over="ignore"):
+        for p in range(n - 1):  # Gaussian elimination without pivoting, on the nonzeros only
+            cols = [q for q in range(p + 1, n) if (p, q) in M]
+            for k in [k for k in range(p + 1, n) if (k, p) in M]:
+                f = M.pop((k, p)) / M[p, p]
+                for q in cols:
+                    M[k, q] = M[k, q] - f * M[p, q] if (k, q) in M else -f * M[p, q]
+                r[k] = r[k] - f * r[p]
+        z = np.empty((n, *shape))
+        for p in range(n - 1, -1, -1):  # back substitution
+            acc = r[p]
+            for q in range(p + 1, n):
+                if (p, q) in M:
+                    acc = acc - M[p, q] * z[q]
+            np.divide(acc, M[p, p], out=z[p, ...])
+        # D is stable iff its Hurwitz minors are positive; the leading minors of M are d_0 times
+        # those of the reversed D, so the pivots M[k, k] (-1)^k / d_0 and d_n / d_0 are all > 0
+        stable = d[0] != 0
+        for k in range(1, n):
+            stable &= (-1) ** k * M[k, k] * d[0] > 0
+        stable &= d[n] * d[0] > 0
+        x = kernel.points
+        powers = x[:, None] ** np.arange(n + 1)  # x_m^i, ascending
+        vz = kernel.weights[:, None] * powers[:, :n]  # w_m x_m^i
+        vd = powers[:, ::-1]  # descending, as den is
+        real = lambda v: np.ascontiguousarray(v.real)  # noqa: E731 (BLAS wants contiguous)
+        imag = lambda v: np.ascontiguousarray(v.imag)  # noqa: E731
+        Z = z.reshape(n, -1)
+        Dm = np.broadcast_to(den, (n + 1, *shape)).reshape(n + 1, -1)
+        wr, wi = real(vz) @ Z, imag(vz) @ Z  # w_m N_Z(x_m): (points, batch)
+        dr, di = real(vd) @ Dm, imag(vd) @ Dm  # D(x_m)
+        # Re(w N_Z / D) = Re(w N_Z conj(D)) / |D|^2, in place
+        wr *= dr
+        wi *= di
+        wr += wi
+        dr *= dr
+        di *= di
+        dr += di
+        wr /= dr
+        total = np.sum(wr, axis=0)
+        # the terms cancel when Z is nearly a polynomial over the filter's band (the system far
+        # faster than the filter): there the Routh table of the cascade takes over
+        lost = np.sum(np.abs(wr), axis=0) > _CANCEL * np.abs(total)
+        total = total.reshape(shape)
+        lost = lost.reshape(shape) & stable
+    if np.any(lost):  # the few such systems, by the cascade's Routh table
+        total[lost] = _h2_cascade(num, den, kernel, lost, shape)
+    return np.where(stable, total, np.nan)
+
+
+#: h2_weighted's terms may cancel to this factor (their rounding, ~1e-13, times it) before the Routh
+#: table of the cascade is used instead
+_CANCEL = 1e3
+
+
+def _h2_cascade(num, den, kernel, mask, shape):
+    """:func:`h2_rational` of ``N Wn / D Wd`` for the systems where ``mask`` (coefficients
+    first, descending)."""
+    pick = lambda x: np.broadcast_to(x, (x.shape[0], *shape))[:, mask]  # noqa: E731
+    prod = lambda p, q: np.stack(  # noqa: E731 (batched p times the fixed q)
+        [
+            sum(q[j] * p[i - j] for j in range(len(q)) if 0 <= i - j < len(p))
+            for i in range(len(p) + len(q) - 1)
+        ]
+    )
+    return h2_rational(prod(pick(num), kernel.num), prod(pick(den), kernel.den), axis=0)
+
+
+def white_velocity_variance(A, B, c, d, delays, e=None, *, weight=None):
     """Exact ``int h(t)^2 dt`` for an output driven by one white road velocity at every input.
 
     Input ``i`` sees the road displacement ``u_i(t) = u(t - tau_i)``; the road velocity ``u'`` is
@@ -461,6 +639,16 @@ def white_velocity_variance(A, B, c, d, delays, e=None):
     The variance on a road of one-sided velocity PSD ``S_v`` is ``S_v / 2`` times the result.
     All sums are evaluated in the modal basis of ``A`` (one eigen-decomposition per system).
 
+    With ``weight`` (a :class:`WeightKernel`, e.g. an ISO 2631-1 weighting, ``W(0) = 0``) the
+    output is filtered by ``W`` first, without cascading its states: with
+    ``K_i(s) = G_i(s) + H_i(0)/s + e_i`` (the response to the road velocity),
+    ``int (W k_i)(t) (W k_j)(t + D) dt`` (``D = tau_j - tau_i >= 0``) is the sum of the residues
+    of ``W(s) K_i(s) W(-s) K_j(-s) e^{sD}`` in the left half-plane: at the modes ``lambda_p``,
+    ``a_pi W(lambda_p) W(-lambda_p) K_j(-lambda_p) e^{lambda_p D}``, and at the filter's poles
+    ``q_m``, ``rho_m K_i(q_m) W(-q_m) K_j(-q_m) e^{q_m D}`` (``W(0) = 0`` removes the pole of
+    the steps at 0, so every such output is finite). The eigen-problem is the model's
+    (``n`` states), not the cascade's (``n`` + the filter's order).
+
     Parameters
     ----------
     A : array (..., n, n), stable
@@ -468,7 +656,9 @@ def white_velocity_variance(A, B, c, d, delays, e=None):
     c : array (..., n); d : array (..., m)
     delays : array (..., [extra axes], m): ``tau_i`` in s; the extra axes (e.g. speeds) after the
         batch shape of ``A`` are kept in the result
-    e : array (..., m), optional: feedthrough of the input velocity (nonzero gives ``inf``)
+    e : array (..., m), optional: feedthrough of the input velocity (nonzero gives ``inf``
+        unweighted)
+    weight : WeightKernel, optional: the output filtered by it (see above)
 
     Returns
     -------
@@ -483,35 +673,85 @@ def white_velocity_variance(A, B, c, d, delays, e=None):
     >>> float(white_velocity_variance([[-1.0]], [[1.0]], [1.0], [-1.0], [0.0]))  # -1/(s+1)
     0.5
     """
+    return white_velocity_variances(A, B, [(c, d, e, weight)], delays)[0]
+
+
+def white_velocity_variances(A, B, outputs, delays):
+    """:func:`white_velocity_variance` of several outputs of one system: ``outputs`` a sequence
+    of ``(c, d, e, weight)`` (``e``, ``weight`` may be None); one eigen-decomposition of ``A``
+    serves them all. Returns a list, one array per output.
+
+    >>> A, B = [[-1.0]], [[1.0]]
+    >>> [float(x) for x in white_velocity_variances(A, B, [([1.0], [-1.0], None, None)] * 2, [0.0])]
+    [0.5, 0.5]
+    """
     A = np.asarray(A, dtype=float)
     B = np.asarray(B, dtype=float)
-    c = np.asarray(c, dtype=float)
-    d = np.asarray(d, dtype=float)
+    outs = [
+        (
+            np.asarray(c, dtype=float),
+            np.asarray(d, dtype=float),
+            None if e is None else np.asarray(e, dtype=float),
+            w,
+        )
+        for c, d, e, w in outputs
+    ]
     tau = np.asarray(delays, dtype=float)
-    batch = np.broadcast_shapes(A.shape[:-2], B.shape[:-2], c.shape[:-1], d.shape[:-1])
+    batch = np.broadcast_shapes(
+        A.shape[:-2],
+        B.shape[:-2],
+        *(c.shape[:-1] for c, *_ in outs),
+        *(d.shape[:-1] for _, d, *_ in outs),
+    )
     count = int(np.prod(batch, dtype=np.int64))
-    if count > _BLOCK:  # blocks of systems: the modal temporaries stay bounded
-        n, m = A.shape[-1], B.shape[-1]
-        if tau.ndim - 1 < len(batch):
-            tau = np.broadcast_to(tau, (*batch, tau.shape[-1]))
-        extra = tau.shape[len(batch) : -1]
-        flat = lambda x, tail: np.broadcast_to(x, (*batch, *tail)).reshape(count, *tail)  # noqa: E731
-        args = (flat(A, (n, n)), flat(B, (n, m)), flat(c, (n,)), flat(d, (m,)))
-        tf = np.broadcast_to(tau, (*batch, *extra, m)).reshape(count, *extra, m)
-        ef = None if e is None else flat(np.asarray(e, dtype=float), (m,))
-        out = np.empty((count, *extra))
-        for j in range(0, count, _BLOCK):  # blocks of the batch: bounded memory
-            k = slice(j, j + _BLOCK)
-            out[k] = white_velocity_variance(
-                *(x[k] for x in args), tf[k], None if ef is None else ef[k]
-            )
-        return out.reshape(*batch, *extra)
-    lam, r = residues(A, B, c)
+    n, m = A.shape[-1], B.shape[-1]
+    if tau.ndim - 1 < len(batch):
+        tau = np.broadcast_to(tau, (*batch, tau.shape[-1]))
+    extra = tau.shape[len(batch) : -1]
+    flat = lambda x, tail: np.broadcast_to(x, (*batch, *tail)).reshape(count, *tail)  # noqa: E731
+    Af, Bf = flat(A, (n, n)), flat(B, (n, m))
+    tf = np.broadcast_to(tau, (*batch, *extra, m)).reshape(count, *extra, m)
+    flats = [
+        (flat(c, (n,)), flat(d, (m,)), None if e is None else flat(e, (m,)), w)
+        for c, d, e, w in outs
+    ]
+    result = np.empty((len(outs), count, *extra))
+    for j in range(0, count, _BLOCK):  # blocks of systems: the modal temporaries stay bounded
+        s = slice(j, j + _BLOCK)
+        lam, V = eig(Af[s])  # one eigen-decomposition for every output
+        bh = np.linalg.inv(V) @ Bf[s]
+        for i, (c, d, e, w) in enumerate(flats):  # over the outputs
+            r = np.einsum("...i,...ip->...p", c[s], V)[..., :, None] * bh
+            result[i, s] = _white_variance(lam, r, d[s], tf[s], None if e is None else e[s], w)
+    return list(result.reshape(len(outs), *batch, *extra))
+
+
+def _white_variance(lam, r, d, tau, e, weight):
+    """:func:`white_velocity_variance` of one output from the poles ``lam`` (..., n) and
+    residues ``r`` (..., n, m) of ``c (sI - A)^-1 B``; ``tau`` (..., [extra], m)."""
     a = r / lam[..., :, None]  # modal coefficients of g_i: (..., n, m)
     H0 = d - np.sum(a, axis=-2).real  # H_i(0) = d_i - c A^-1 B_i
     with np.errstate(divide="ignore", invalid="ignore"):  # undamped modes: NaN below
         P = -1.0 / (lam[..., :, None] + np.conj(lam[..., None, :]))  # (..., n, n)
     Q = P @ np.conj(a)  # (..., n, m): sum_q P_pq conj(a_qj)
+    stable_modes = _stable(lam)
+    if weight is not None:  # the filter's poles join the modes (see above)
+        if weight.num[-1] != 0.0:
+            raise ParameterError("white_velocity_variance: the weighting must have W(0) = 0")
+        e0 = 0.0 if e is None else np.asarray(e, dtype=float)[..., None, :]
+        with np.errstate(divide="ignore", invalid="ignore"):
+            # K_j(-lambda_p) = sum_q a_qj / (-lambda_p - lambda_q) - H_j(0)/lambda_p + e_j (the
+            # conjugate set: the modes are closed under conjugation, so conj(lambda_q) is as good)
+            Kl = Q - H0[..., None, :] / lam[..., :, None] + e0
+            qm = weight.poles
+            Rq = 1.0 / (qm[:, None] - lam[..., None, :])  # (..., M, n): 1/(q_m - lambda_q)
+            Rn = -1.0 / (qm[:, None] + lam[..., None, :])  # 1/(-q_m - lambda_q)
+            Kq = Rq @ a + H0[..., None, :] / qm[:, None] + e0  # K_i(q_m): (..., M, m)
+            Kn = Rn @ a - H0[..., None, :] / qm[:, None] + e0  # K_j(-q_m)
+        WW = weight(lam) * weight(-lam)  # W(lambda_p) W(-lambda_p)
+        a = np.concatenate([WW[..., None] * a, weight.residues[:, None] * Kq], axis=-2)
+        Q = np.concatenate([Kl, weight(-qm)[:, None] * Kn], axis=-2)
+        lam = np.concatenate([lam, np.broadcast_to(qm, (*lam.shape[:-1], qm.size))], axis=-1)
     batch = lam.shape[:-1]
     extra = tau.ndim - 1 - len(batch)
     if extra < 0:
@@ -532,6 +772,9 @@ def white_velocity_variance(A, B, c, d, delays, e=None):
     t_late = np.einsum("...ip,...ijp,...jp->...ij", ai, E, Qi)
     # the early pairs are the late ones transposed (E is symmetric in i, j)
     gg = np.sum(np.where(late, t_late, np.swapaxes(t_late, -1, -2)).real, axis=(-1, -2))
+    stable = np.reshape(stable_modes, (*batch, *(1,) * extra))
+    if weight is not None:  # the steps and the feedthrough are in K_i: always finite
+        return np.where(stable, np.maximum(gg, 0.0), np.nan)
     # steps: finite only if sum_i H_i(0) = 0
     # H_i(0) is a difference of terms of size |d_i| + sum_p |a_pi|: zero to rounding of those
     scale = np.max(np.abs(d) + np.sum(np.abs(a), axis=-2), axis=-1) + 1e-300
@@ -550,7 +793,6 @@ def white_velocity_variance(A, B, c, d, delays, e=None):
     if e is not None:
         fed = np.reshape(np.any(np.asarray(e) != 0.0, axis=-1), (*batch, *(1,) * extra))
         total = np.where(fed, np.inf, total)
-    stable = np.reshape(_stable(lam), (*batch, *(1,) * extra))
     return np.where(stable, np.maximum(total, 0.0), np.nan)
 
 

@@ -19,6 +19,7 @@ from __future__ import annotations
 
 import dataclasses
 import enum
+import functools
 import math
 
 import numpy as np
@@ -607,23 +608,16 @@ def weighting_polynomials(weighting="Wk"):
     return num, den
 
 
-def _polymul(p, q):
-    """Batched product of coefficient-first arrays ``p`` (m, ...) and a fixed ``q`` (both
-    descending)."""
-    out = np.zeros((p.shape[0] + len(q) - 1, *p.shape[1:]))
-    for j, c in enumerate(q):  # over the filter's few coefficients
-        out[j : j + p.shape[0]] += c * p
-    return out
-
-
 def _quarter_weighted_exact(car, road_class, v, weighting, value):
     """Exact weighted RMS sprung acceleration of a quarter car, no grid and no eigenvalues.
 
     The sprung acceleration per road *velocity* is ``s B T / D`` (Eqs 6.3/6.4 by Cramer's rule,
-    :mod:`ride.transmissibility`: ``B = cs s + ks``, ``T = ct s + kt``, ``D`` the quartic),
-    times the weighting's rational function (:func:`weighting_polynomials`); its squared H2
-    norm by the Routh-table recursion (:func:`ride._lti.h2_rational`) and the variance
-    ``S_v / 2`` times that (``S_v`` the white road-velocity level)."""
+    :mod:`ride.transmissibility`: ``B = cs s + ks``, ``T = ct s + kt``, ``D`` the quartic). Its
+    squared H2 norm through the weighting (:func:`weighting_polynomials`) is
+    :func:`ride._lti.h2_weighted`: the car's positive-real part at the weighting's poles (a 4 x 4
+    Hurwitz system per car); unweighted, the Routh-table recursion
+    (:func:`ride._lti.h2_rational`). The variance is ``S_v / 2`` times that (``S_v`` the white
+    road-velocity level)."""
     from . import _lti
     from . import transmissibility as tr
     from .response import road_velocity_level
@@ -633,13 +627,23 @@ def _quarter_weighted_exact(car, road_class, v, weighting, value):
     stack = lambda cs: np.stack([np.broadcast_to(c, shape) for c in cs])  # noqa: E731
     num = stack((*tr._numerator("sprung", *fields)[::-1], 0.0))  # s B T, descending, first
     den = stack(tr._denominator(*fields)[::-1])
-    if weighting is not None:
-        wn, wd = weighting_polynomials(weighting)
-        num, den = _polymul(num, wn), _polymul(den, wd)
-    energy = _lti.h2_rational(np.moveaxis(num, 0, -1), np.moveaxis(den, 0, -1))
+    if weighting is None:
+        energy = _lti.h2_rational(num, den, axis=0)
+    else:
+        energy = _lti.h2_weighted(num, den, _weight_kernel(_params(weighting)), axis=0)
     level = road_velocity_level(road_class, Q_(v, "m/s"), value=value).magnitude
     energy = np.reshape(energy, (*energy.shape, *(1,) * np.ndim(level)))
     return Q_(np.sqrt(0.5 * level * energy), "m/s**2")
+
+
+@functools.cache
+def _weight_kernel(par: WeightingParameters):
+    """The weighting's poles and residues (:class:`ride._lti.WeightKernel`, once per
+    weighting) for :func:`ride._lti.h2_weighted` and
+    :func:`ride._lti.white_velocity_variance`."""
+    from . import _lti
+
+    return _lti.weight_kernel(*weighting_polynomials(par.name))
 
 
 def _quarter_weighted_grid(car, road_class, v, weighting, value):
@@ -1141,17 +1145,7 @@ def seat_comfort(
         return _seat_comfort_full(vehicle, road_class, V, xs, seat, y, value, rule)
     if model != "half":
         raise ParameterError(f"argument 'model': got {model!r}; expected 'half' or 'full'")
-    vertical = half_car.rms(
-        vehicle,
-        road_class,
-        V,
-        "seat_acceleration",
-        x=Q_(xs, "m"),
-        weighting="Wk",
-        value=value,
-        seat=seat,
-    )
-    pitch = half_car.rms(vehicle, road_class, V, "pitch_acceleration", weighting="We", value=value)
+    vertical, pitch = half_car._seat_terms(vehicle, road_class, V, xs, seat=seat, value=value)
     roll = _roll_term(vehicle, road_class, V, value=value)
     note = (
         ""

@@ -281,9 +281,16 @@ def _undamped(name):
 
 
 def _white_variance(model, out, v, level, weighting):
-    """Exact variance on a w = 2 road of velocity level ``level`` (shape V.shape)."""
-    A, B, c, d, e = _realise(model, out, weighting)
-    energy = _lti.white_velocity_variance(A, B, c, d, model.delays(v), e)
+    """Exact variance on a w = 2 road of velocity level ``level`` (shape V.shape); a weighting
+    enters through its poles and residues (:func:`ride._lti.white_velocity_variance` with
+    ``weight=``), not as cascaded states."""
+    A, B, c, d, e = model.realise(out)
+    weight = None
+    if weighting is not None:
+        from . import comfort
+
+        weight = comfort._weight_kernel(comfort._params(weighting))
+    energy = _lti.white_velocity_variance(A, B, c, d, model.delays(v), e, weight=weight)
     return 0.5 * level * energy
 
 
@@ -405,6 +412,36 @@ def rms(
     if np.any(np.isnan(var)):
         raise _undamped(vehicle.name)
     return Q_(np.sqrt(var), _y_unit(out))
+
+
+def _seat_terms(vehicle, road_class, V, xs, *, seat=None, value="mean"):
+    """The Wk-weighted RMS vertical acceleration at the seat (``x = xs``, or the named
+    ``seat``'s cushion mass) and the We-weighted RMS pitch acceleration on a w = 2 road, for
+    :func:`ride.comfort.seat_comfort`: what two :func:`rms` calls give, with one model and one
+    eigen-decomposition for both when the seat has no cushion."""
+    vehicle = _vehicle(vehicle)
+    v = _speeds(V)
+    cushion = None if seat is None else _seat_tuple(vehicle, seat)[1]
+    if cushion is not None:  # the seat mass's own model for the vertical term
+        vertical = rms(vehicle, road_class, V, "seat_acceleration", weighting="Wk", value=value,
+                       seat=seat)  # fmt: skip
+        pitch = rms(vehicle, road_class, V, "pitch_acceleration", weighting="We", value=value)
+        return vertical, pitch
+    from . import comfort
+    from .response import road_velocity_level
+
+    model = models.half_car(vehicle)
+    level = road_velocity_level(road_class, Q_(v, "m/s"), value=value).magnitude
+    A, B = model.state_space()
+    outs = []
+    for name, w in (("acceleration", "Wk"), ("pitch_acceleration", "We")):
+        c, d, e = model.output_map(_output(model, name, xs))
+        outs.append((c, d, e, comfort._weight_kernel(comfort._params(w))))
+    var = _lti.white_velocity_variances(A, B, outs, model.delays(v))
+    var = [0.5 * level * x for x in var]
+    if any(np.any(np.isnan(x)) for x in var):
+        raise _undamped(vehicle.name)
+    return Q_(np.sqrt(var[0]), "m/s**2"), Q_(np.sqrt(var[1]), "rad/s**2")
 
 
 # --- wheel lift -----------------------------------------------------------------------------------

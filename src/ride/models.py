@@ -115,11 +115,14 @@ class Model:
 
     def realise(self, output: Output):
         """``(A, B, c, d, e)``: the state space and the output on it."""
-        A, B = self.state_space()
-        c, d, e = _lti.second_order_output(
+        return (*self.state_space(), *self.output_map(output))
+
+    def output_map(self, output: Output):
+        """``(c, d, e)``: the output on the state of :meth:`state_space`
+        (:func:`ride._lti.second_order_output`)."""
+        return _lti.second_order_output(
             self.M, self.C, self.K, self.F0, self.F1, output.Sq, output.Sv, output.Sa, output.Su
         )
-        return A, B, c, d, e
 
     def delays(self, V):
         """Input delays ``lag / V`` (s), shape batch + V.shape + (m,)."""
