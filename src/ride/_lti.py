@@ -67,6 +67,16 @@ def _mT(X):
 
 
 # --- second-order systems ----------------------------------------------------------------------
+def _mass_inverse(M):
+    """``M^-1`` (batched): the reciprocal diagonal when ``M`` is diagonal (every lumped-mass
+    model here), else a batched inverse."""
+    if not np.any(M * (1.0 - np.eye(M.shape[-1]))):  # no off-diagonal mass
+        Minv = np.zeros_like(M)
+        np.einsum("...ii->...i", Minv)[...] = 1.0 / np.einsum("...ii->...i", M)
+        return Minv
+    return np.linalg.inv(M)
+
+
 def second_order(M, C, K, F0, F1=None):
     """State space of ``M q'' + C q' + K q = F0 u + F1 u'``.
 
@@ -94,7 +104,7 @@ def second_order(M, C, K, F0, F1=None):
     M, C, K, F0 = (np.asarray(a, dtype=float) for a in (M, C, K, F0))
     F1 = np.zeros_like(F0) if F1 is None else np.asarray(F1, dtype=float)
     n = M.shape[-1]
-    Minv = np.linalg.inv(M)
+    Minv = _mass_inverse(M)
     G1 = Minv @ F1
     shape = np.broadcast_shapes(M.shape[:-2], C.shape[:-2], K.shape[:-2], F0.shape[:-2])
     A = np.zeros((*shape, 2 * n, 2 * n))
@@ -134,7 +144,7 @@ def second_order_output(M, C, K, F0, F1, Sq, Sv, Sa, Su):
     M, C, K, F0 = (np.asarray(a, dtype=float) for a in (M, C, K, F0))
     F1 = np.zeros_like(F0) if F1 is None else np.asarray(F1, dtype=float)
     Sq, Sv, Sa, Su = (np.asarray(a, dtype=float) for a in (Sq, Sv, Sa, Su))
-    Minv = np.linalg.inv(M)
+    Minv = _mass_inverse(M)
     G1 = Minv @ F1
     # q'' = M^-1 (-K q - C q' + F0 u + F1 u'),  q' = x2 + G1 u
     acc_q = -Minv @ K
@@ -176,7 +186,7 @@ def residues(A, B, c):
     ([-2.0], [[3.0]])
     """
     lam, V = eig(A)
-    bh = np.linalg.inv(V) @ np.asarray(B, dtype=float)
+    bh = np.linalg.solve(V, np.asarray(B, dtype=float))  # V^-1 B (batch broadcast)
     ch = np.einsum("...i,...ip->...p", np.asarray(c, dtype=float), V)
     return lam, ch[..., :, None] * bh
 
@@ -719,7 +729,7 @@ def white_velocity_variances(A, B, outputs, delays):
     for j in range(0, count, _BLOCK):  # blocks of systems: the modal temporaries stay bounded
         s = slice(j, j + _BLOCK)
         lam, V = eig(Af[s])  # one eigen-decomposition for every output
-        bh = np.linalg.inv(V) @ Bf[s]
+        bh = np.linalg.solve(V, Bf[s])
         for i, (c, d, e, w) in enumerate(flats):  # over the outputs
             r = np.einsum("...i,...ip->...p", c[s], V)[..., :, None] * bh
             result[i, s] = _white_variance(lam, r, d[s], tf[s], None if e is None else e[s], w)
@@ -762,16 +772,18 @@ def _white_variance(lam, r, d, tau, e, weight):
     a_x = np.reshape(a, (*batch, *(1,) * extra, *a.shape[-2:]))
     Q_x = np.reshape(Q, (*batch, *(1,) * extra, *Q.shape[-2:]))
     H0_x = np.reshape(H0, (*batch, *(1,) * extra, H0.shape[-1]))
-    dt = tau[..., None, :] - tau[..., :, None]  # (..., m_i, m_j): tau_j - tau_i
-    late = dt >= 0
-    lag = np.abs(dt)
-    # pair (i, j): tau_j >= tau_i: sum_p a_pi e^{l_p dt} Q_pj; else a_pj e^{l_p |dt|} Q_pi
-    E = np.exp(lam_x[..., None, None, :] * lag[..., None])  # (..., m, m, n)
-    ai = np.swapaxes(a_x, -1, -2)  # (..., m, n)
-    Qi = np.swapaxes(Q_x, -1, -2)
-    t_late = np.einsum("...ip,...ijp,...jp->...ij", ai, E, Qi)
-    # the early pairs are the late ones transposed (E is symmetric in i, j)
-    gg = np.sum(np.where(late, t_late, np.swapaxes(t_late, -1, -2)).real, axis=(-1, -2))
+    m = a.shape[-1]
+    dot = lambda i, j, E: np.sum(a_x[..., i] * E * Q_x[..., j], axis=-1)  # noqa: E731
+    # the pair (i, j) and (j, i): sum_p a_p,early e^{l_p |tau_j - tau_i|} Q_p,late, twice; the
+    # exponentials once per unordered pair (e^0 = 1 on the diagonal)
+    gg = sum(np.sum(a_x[..., i] * Q_x[..., i], axis=-1).real for i in range(m))
+    pairs = [(i, j) for i in range(m) for j in range(i + 1, m)]
+    exps = {}
+    for i, j in pairs:  # over the few pairs of inputs, not the data
+        late = tau[..., j] >= tau[..., i]
+        E = np.exp(lam_x * np.abs(tau[..., j] - tau[..., i])[..., None])
+        exps[i, j] = (late, E)
+        gg = gg + 2.0 * np.where(late, dot(i, j, E), dot(j, i, E)).real
     stable = np.reshape(stable_modes, (*batch, *(1,) * extra))
     if weight is not None:  # the steps and the feedthrough are in K_i: always finite
         return np.where(stable, np.maximum(gg, 0.0), np.nan)
@@ -780,15 +792,26 @@ def _white_variance(lam, r, d, tau, e, weight):
     scale = np.max(np.abs(d) + np.sum(np.abs(a), axis=-2), axis=-1) + 1e-300
     closed = np.abs(np.sum(H0, axis=-1)) <= 1e-9 * scale
     closed_x = np.reshape(closed, (*batch, *(1,) * extra))
-    step = -np.einsum(
-        "...k,...l,...kl->...", H0_x, H0_x, np.maximum(tau[..., :, None], tau[..., None, :])
-    )
-    # int_{max(0, tau_k - tau_i)}^inf g_i = -sum_p a_pi e^{l_p D} / l_p, D = max(0, tau_k - tau_i)
-    # D = dt where tau_k >= tau_i, else 0: e^{l D} is E there and 1 elsewhere
-    Ed = np.where(late[..., None], E, 1.0)  # (..., i, k, n)
-    tail = -np.einsum("...ip,...ikp->...ik", ai / lam_x[..., None, :], Ed).real
-    cross = 2.0 * np.einsum("...k,...ik->...", H0_x, tail)
-    total = gg + np.where(closed_x, step + cross, 0.0)
+    total = gg
+    if np.any(np.abs(H0) > 1e-12 * scale[..., None]):  # steps that are not rounding alone
+        step = -np.einsum(
+            "...k,...l,...kl->...", H0_x, H0_x, np.maximum(tau[..., :, None], tau[..., None, :])
+        )
+        # int_{max(0, tau_k - tau_i)}^inf g_i = -sum_p a_pi e^{l_p D} / l_p,
+        # D = max(0, tau_k - tau_i): e^{l D} is the pair's exponential where tau_k >= tau_i
+        g = a_x / lam_x[..., :, None]  # (..., n, m)
+        cross = 0.0
+        for i in range(m):  # over the inputs: the g_i
+            for k in range(m):  # and the steps H_k(0)
+                if i == k:
+                    Ed = 1.0
+                else:
+                    late, E = exps[min(i, k), max(i, k)]
+                    later = late if k > i else ~late  # tau_k >= tau_i
+                    Ed = np.where((later | (tau[..., k] == tau[..., i]))[..., None], E, 1.0)
+                tail = -np.sum(g[..., i] * Ed, axis=-1).real
+                cross = cross + 2.0 * H0_x[..., k] * tail
+        total = total + np.where(closed_x, step + cross, 0.0)
     total = np.where(closed_x, total, np.inf)
     if e is not None:
         fed = np.reshape(np.any(np.asarray(e) != 0.0, axis=-1), (*batch, *(1,) * extra))
