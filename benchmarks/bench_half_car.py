@@ -9,13 +9,20 @@ Run: python benchmarks/bench_half_car.py [N]   (N vehicles, default 10^4)
    ``scipy.linalg.solve_continuous_lyapunov`` of each input and their cross-Gramian, plus the
    cross term ``c A^-1 e^{A tau} X_12 A^-T c^T`` (``scipy.linalg.expm``), on the first 500
    vehicles. Targets: >= 100x, <= 1e-8.
+   The bound of any modal method: the batched ``numpy.linalg.eig`` of the N state matrices
+   alone against the same grid (no target; the exact path cannot beat it).
 2. Wk-weighted RMS sprung acceleration of N quarter cars at one speed, exact
-   (``comfort.weighted_sprung_acceleration``, the weighting cascaded as state space) against
-   round 1's grid chain (``method="grid"``, the same function); seat comfort of N vehicles
-   (``comfort.seat_comfort``: Wk at the seat and We on the pitch, two exact weighted RMS values
-   of the 4-DOF model with the 8- and 6-state filters) per vehicle against the grid chain per
-   quarter car. Target: >= 300x. Agreement: exact against the grid (the grid's own error, ~1e-5)
-   and, in tests, exact against quad (1e-6).
+   (``comfort.weighted_sprung_acceleration``: ``_lti.h2_weighted``, the car's positive-real
+   part at the weighting's poles) against round 1's grid chain (``method="grid"``, the same
+   function), each timed warm (best of consecutive calls, as the issue's 42 us a car was) and
+   also interleaved with the other (each call after the other's, caches cold). Seat comfort of N
+   vehicles (``comfort.seat_comfort``: Wk at the seat and We on the pitch of the 4-DOF model
+   with the rear input delayed, one eigen-decomposition for both, the filters by their poles
+   and residues) per vehicle against the grid chain per quarter car (the issue's comparison),
+   and against the same two seat terms on the half car's own grid (``half_car._grid_variance``,
+   Simpson on 400 points a decade over 1e-3-1e3 Hz, timed on N/100 vehicles and scaled). Target:
+   >= 300x. Agreement: exact against the grids (their own error, ~1e-5) and, in tests, exact
+   against quad (1e-6).
 3. Peak memory (tracemalloc) of step 1's exact call against the output and the per-vehicle
    matrices (state matrix, eigenvectors and their inverse, the modal Gramian kernel: 4 complex
    n x n per vehicle). Target: <= 4x output + those matrices.
@@ -99,6 +106,20 @@ def scipy_rms(v, V, count):
     return out
 
 
+def seat_grid(v, speed, x):
+    """The seat-comfort terms (Wk vertical at x, We pitch) by the half car's grid path
+    (``half_car._grid_variance``: Simpson in ln f, 400 points a decade, 1e-3-1e3 Hz)."""
+    model = models.half_car(v)
+    V = np.atleast_1d(speed.to("m/s").magnitude)
+    out = []
+    for name, w, kw in (("acceleration", "Wk", {"x": x.to("m").magnitude}),
+                        ("pitch_acceleration", "We", {})):  # fmt: skip
+        o = model.output(name, **kw)
+        var = hc._grid_variance(model, o, V, "C", "mean", 2.0, w)
+        out.append(np.sqrt(var[..., 0]))
+    return out
+
+
 def _parts(o):
     return o.Sq, o.Sv, o.Sa, o.Su
 
@@ -133,29 +154,48 @@ def main():
           f"{N // 10}) {t_grid * 1e3:.0f} ms; exact vs scipy Lyapunov {agree:.1e}; grid vs exact "
           f"{grid_err:.1e}")  # fmt: skip
     result("half_car.rms exact (10^4 x 3)", "grid, 400/decade", t_grid / t_exact, ">=", 100, "x")
+    A = models.half_car(v).state_space()[0]
+    t_eig = best(lambda: np.linalg.eig(A), repeat=3)
+    print(f"batched eig of the {N} 8x8 state matrices alone: {t_eig * 1e3:.0f} ms "
+          f"({t_eig / N * 1e6:.1f} us a vehicle)")  # fmt: skip
+    result("any modal method (eig alone)", "grid, 400/decade", t_grid / t_eig, None, None, "x")
     result("half_car.rms exact", "scipy solve_continuous_lyapunov", agree, "<=", 1e-8, "rel")
 
     q = quarter_cars(N)
     speed = Q_(25.0, "m/s")
     qs = quarter_cars(N // 10)
-    t_qx, t_qg = interleaved(
-        [
-            lambda: comfort.weighted_sprung_acceleration(q, "C", speed),
-            lambda: comfort.weighted_sprung_acceleration(qs, "C", speed, method="grid"),
-        ],
-        repeat=3,
-    )
-    t_qg *= 10  # the grid on N/10 cars, scaled (linear in N)
+    exact_q = lambda: comfort.weighted_sprung_acceleration(q, "C", speed)  # noqa: E731
+    grid_q = lambda: comfort.weighted_sprung_acceleration(qs, "C", speed, method="grid")  # noqa: E731
+    t_qx_cold, t_qg_cold = interleaved([exact_q, grid_q], repeat=3)
+    t_qx, t_qg = best(exact_q, repeat=20), best(grid_q, repeat=3)
+    t_qg, t_qg_cold = 10 * t_qg, 10 * t_qg_cold  # the grid on N/10 cars, scaled (linear in N)
     a_x = comfort.weighted_sprung_acceleration(qs, "C", speed).magnitude
-    a_g = comfort.weighted_sprung_acceleration(qs, "C", speed, method="grid").magnitude
-    t_seat = best(lambda: comfort.seat_comfort(v, "C", speed, x=Q_(0.2, "m")), repeat=1)
+    a_g = grid_q().magnitude
     q_err = float(np.max(np.abs(a_g / a_x - 1)))
-    print(f"Wk quarter cars, {N}: exact {t_qx * 1e3:.1f} ms ({t_qx / N * 1e6:.2f} us a car), "
-          f"grid (scaled) {t_qg * 1e3:.0f} ms ({t_qg / N * 1e6:.1f} us a car); grid vs exact "
-          f"{q_err:.1e}; seat comfort of {N} vehicles {t_seat * 1e3:.0f} ms "
-          f"({t_seat / N * 1e6:.1f} us a vehicle)")  # fmt: skip
-    result("weighted_sprung_acceleration exact", "grid chain", t_qg / t_qx, ">=", 300, "x")
+    print(f"Wk quarter cars, {N}: exact {t_qx * 1e3:.2f} ms warm ({t_qx / N * 1e6:.2f} us a car), "
+          f"{t_qx_cold * 1e3:.2f} ms interleaved; grid (scaled) {t_qg * 1e3:.0f} ms "
+          f"({t_qg / N * 1e6:.1f} us a car); grid vs exact {q_err:.1e}")  # fmt: skip
+    result("weighted_sprung_acceleration exact", "grid chain (warm)", t_qg / t_qx, ">=", 300, "x")
+    result("weighted_sprung_acceleration exact, interleaved", "grid chain (cold caches)",
+           t_qg_cold / t_qx_cold, None, None, "x")  # fmt: skip
+
+    x_seat = Q_(0.2, "m")
+    t_seat = best(lambda: comfort.seat_comfort(v, "C", speed, x=x_seat), repeat=3)
+    small = vehicles(N // 100)  # the seat grid costs ~20 ms a vehicle: N/100, scaled
+    t_seat_grid = 100 * best(lambda: seat_grid(small, speed, x_seat), repeat=1)
+    s_x = comfort.seat_comfort(small, "C", speed, x=x_seat)
+    s_g = seat_grid(small, speed, x_seat)
+    seat_err = max(
+        float(np.max(np.abs(g / e.magnitude - 1))) for g, e in zip(s_g, (s_x.vertical, s_x.pitch))
+    )
+    per_grid = t_seat_grid / N * 1e6
+    print(f"seat comfort of {N} vehicles: {t_seat * 1e3:.0f} ms ({t_seat / N * 1e6:.1f} us a "
+          f"vehicle); the same two terms on the half car's grid (scaled) "
+          f"{t_seat_grid * 1e3:.0f} ms ({per_grid:.0f} us a vehicle); grid vs exact "
+          f"{seat_err:.1e}")  # fmt: skip
     result("seat_comfort per vehicle", "grid chain per quarter car", t_qg / t_seat, ">=", 300, "x")
+    result("seat_comfort per vehicle", "the half car's grid, same terms", t_seat_grid / t_seat,
+           None, None, "x")  # fmt: skip
 
     tracemalloc.start()
     out = exact_fn()

@@ -572,3 +572,21 @@ def test_blocked_gramian_variance_equals_the_single_block(monkeypatch):
     whole = hc.rms(v, "C", V, "pitch_acceleration", weighting="We").magnitude
     assert blocked.shape == (2100, 2, 1)
     np.testing.assert_allclose(blocked, whole, rtol=1e-13)  # the same arithmetic per system
+
+
+@pytest.mark.parametrize(
+    ("output", "weighting"), [("pitch_acceleration", "We"), ("acceleration", "Wk")]
+)
+def test_weighted_rms_off_w2_is_finite_and_continuous_at_w2(output, weighting):
+    """The grid path (w != 2) of a weighted output: finite for every vehicle, and at
+    w = 2 + 1e-7 equal to the exact w = 2 value over 40 random vehicles, to 1e-5: the grid's
+    own error (Simpson on 400 points a decade; 3e-6 on the lightest-damped of these vehicles,
+    the change of w moves the RMS by ~1e-7). The cascaded-state grid gave inf for We pitch on
+    every w != 2 road."""
+    v = random_vehicles(40, seed=9)
+    V = Q_(25.0, "m/s")
+    exact = hc.rms(v, "C", V, output, weighting=weighting).magnitude
+    near = hc.rms(v, "C", V, output, weighting=weighting, w=2.0 + 1e-7).magnitude
+    np.testing.assert_allclose(near, exact, rtol=1e-5)
+    far = hc.rms(v, "C", V, output, weighting=weighting, w=2.5).magnitude
+    assert np.all(np.isfinite(far)) and np.all(far > 0)

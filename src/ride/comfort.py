@@ -517,10 +517,12 @@ def weighted_sprung_acceleration(
     damped half car (:mod:`ride.half_car`, the rear wheels ``l / V`` behind the front ones), its
     body's vertical acceleration at ``x`` forward of the c.g. (default the c.g.).
 
-    ``method="exact"`` (default): the ISO 2631-1 filter (:func:`weighting_state_space`) in
-    series with the model, and the variance on the white road velocity
-    ``S_v = (2 pi n0)^2 Gd(n0) V`` from Gramians (:func:`ride._lti.white_velocity_variance`);
-    no frequency grid. ``method="grid"`` (quarter car only) is the ch. 6 chain on a grid, as
+    ``method="exact"`` (default): the variance on the white road velocity
+    ``S_v = (2 pi n0)^2 Gd(n0) V`` through the ISO 2631-1 filter, exactly: a quarter car's
+    rational response at the filter's poles (:func:`ride._lti.h2_weighted`), the half car's
+    modal sums with the filter's poles and residues
+    (:func:`ride._lti.white_velocity_variance`); no frequency grid. ``method="grid"``
+    (quarter car only) is the ch. 6 chain on a grid, as
     round 1 computed it: the road's spatial PSD ``Gd(n)`` (:func:`ride.road.iso8608_psd`) at
     speed V becomes ``Gd(n)/V`` at ``f = V n`` (:func:`ride.road.to_temporal`), the road
     acceleration PSD ``(2 pi f)^4 Gz(f)`` goes through ``|Zs/Zr|^2``

@@ -13,8 +13,8 @@ of and ``lr`` behind the c.g., per-axle unsprung masses ``2 unsprung_mass`` on t
 * :func:`gain`: complex gains per unit road displacement at the front wheels;
 * :func:`response_psd`: ``|H|^2 Gd(f / V) / V`` on an ISO 8608 road;
 * :func:`rms`: exact on ``w = 2`` roads (the road velocity is white: modal cross-Gramians,
-  :func:`ride._lti.white_velocity_variance`, no frequency grid), ISO 2631-1 weightings cascaded
-  as state space (:func:`ride.comfort.weighting_state_space`) so the weighted RMS is exact too;
+  :func:`ride._lti.white_velocity_variance`, no frequency grid), ISO 2631-1 weightings by
+  their poles and residues in the same modal sums, so the weighted RMS is exact too;
   for another waviness ``w`` the response PSD is integrated on a bounded, chunked grid;
 * :func:`wheel_lift_probability`: per axle, from the tire-load RMS;
 * :func:`half_car_summary` and the figure data :func:`figure_gains`,
@@ -262,14 +262,14 @@ def _road_temporal(fs, v, road_class, value, w):
 
 
 # --- RMS -----------------------------------------------------------------------------------------
-def _realise(model, out, weighting):
-    A, B, c, d, e = model.realise(out)
-    if weighting is not None:
-        from . import comfort
+def _weight_gain(weighting):
+    """``f -> |W(j 2 pi f)|^2`` of an ISO 2631-1 weighting (1 for none)."""
+    if weighting is None:
+        return lambda f: 1.0
+    from . import comfort
 
-        Aw, Bw, cw, dw = comfort.weighting_state_space(weighting)
-        A, B, c, d, e = _lti.cascade(A, B, c, d, Aw, Bw, cw, dw, e)
-    return A, B, c, d, e
+    kernel = comfort._weight_kernel(comfort._params(weighting))
+    return lambda f: np.abs(kernel(1j * _TWO_PI * np.asarray(f))) ** 2
 
 
 def _undamped(name):
@@ -298,8 +298,12 @@ def _grid_variance(model, out, v, road_class, value, w, weighting):
     """Variance by Simpson's rule in ln f of ``|W H|^2 Gd(f/V)/V`` on 400 points a decade over
     :data:`_GRID_BAND`, in chunks of frequencies (bounded memory), with the power-law head and
     tail of the integrand beyond the band (``inf`` where the power law does not decay, e.g. an
-    output that follows the road, ``H(0) != 0``, on a ``w >= 1`` road)."""
-    A, B, c, d, e = _realise(model, out, weighting)
+    output that follows the road, ``H(0) != 0``, on a ``w >= 1`` road). A weighting multiplies
+    by ``|W(j 2 pi f)|^2`` from its own rational function: cascaded as states, its tiny values
+    at the band's ends came out of cancelling modal sums, whose noise made the head's power law
+    look non-decaying (``inf``)."""
+    A, B, c, d, e = model.realise(out)
+    gain = _weight_gain(weighting)
     lo, hi = _GRID_BAND
     count = 2 * math.ceil(math.log10(hi / lo) * _PER_DECADE / 2) + 1  # odd: Simpson
     lnf = np.linspace(math.log(lo), math.log(hi), count)
@@ -315,7 +319,7 @@ def _grid_variance(model, out, v, road_class, value, w, weighting):
     for j in range(0, count, step):  # chunks of the frequency grid: bounded memory
         fj = np.exp(lnf[j : j + step])
         hj = _lti.freqresp(A, B, c, d, 1j * _TWO_PI * fj, e, delays)
-        y = np.abs(hj) ** 2 * _road_temporal(fj, v, road_class, value, w)  # per Hz
+        y = np.abs(hj) ** 2 * _road_temporal(fj, v, road_class, value, w) * gain(fj)  # per Hz
         total = total + np.sum(y * fj * weights[j : j + step], axis=-1)
     # power-law head and tail beyond the band: y ~ f^q near an end; the integral from 0 (or to
     # infinity) is y f / (q + 1) (or y f / (-q - 1)), infinite where the power does not decay.
@@ -323,7 +327,7 @@ def _grid_variance(model, out, v, road_class, value, w, weighting):
     # tail is that of the sum of the wheels' own spectra, a smooth power law.
     fe = np.exp(lnf[[0, 1, -2, -1]])
     he = _lti.freqresp(A, B, c, d, 1j * _TWO_PI * fe, e, delays, combine=False)
-    ge = _road_temporal(fe, v, road_class, value, w)
+    ge = _road_temporal(fe, v, road_class, value, w) * gain(fe)
     y0, y1 = (np.abs(he[..., k, :].sum(axis=-1)) ** 2 * ge[..., k] for k in (0, 1))
     y2, y3 = ((np.abs(he[..., k, :]) ** 2).sum(axis=-1) * ge[..., k] for k in (2, 3))
     f0, f1, f2, f3 = fe
@@ -358,8 +362,9 @@ def rms(
     is ``S_v / 2 * int h(t)^2 dt`` with ``h`` the response to a velocity impulse at the front
     wheels plus the same impulse ``l / V`` later at the rear, evaluated exactly by modal
     cross-Gramians (:func:`ride._lti.white_velocity_variance`): no frequency grid. A weighting
-    ("Wk" vertical, "We" rotational, any of :data:`ride.comfort.WEIGHTINGS`) is the ISO 2631-1
-    filter cascaded as state space, so the weighted RMS is exact too. For another waviness
+    ("Wk" vertical, "We" rotational, any of :data:`ride.comfort.WEIGHTINGS`) enters the same
+    modal sums through the ISO 2631-1 filter's poles and residues (``weight=``), so the
+    weighted RMS is exact too. For another waviness
     ``w`` the response PSD is integrated (Simpson in ``ln f``, 400 points a decade,
     1e-3 to 1e3 Hz).
 
