@@ -10,17 +10,20 @@ The pieces:
   first-order state space whose input is the road *displacement* ``u`` only;
 - :func:`eig`, :func:`modes`: batched eigen-solutions and damped modes;
 - :func:`expm`: batched matrix exponential (Higham 2005);
-- :func:`lyapunov`, :func:`cross_gramian`, :func:`h2_norm_squared`,
-  :func:`white_velocity_variance`: exact variances without a frequency grid;
+- :func:`lyapunov`, :func:`cross_gramian`, :func:`h2_norm_squared`, :func:`h2_rational`,
+  :func:`white_velocity_variance`, :func:`white_velocity_variances`: exact variances without a
+  frequency grid; :func:`weight_kernel` and :func:`h2_weighted`: the same through a fixed
+  filter (an ISO 2631-1 weighting) by its poles and residues, without cascading its states;
 - :func:`freqresp`: frequency responses with input delays, chunked so memory stays bounded;
 - :func:`tf2ss`, :func:`cascade`: rational filters (the ISO 2631-1 weightings) in series;
 - :func:`discretize`: exact discretisation for sampled inputs (time domain).
 
 References: Higham, N. J., "The scaling and squaring method for the matrix exponential
-revisited", SIAM J. Matrix Anal. Appl. 26(4), 2005; Antoulas, A. C., *Approximation of
-Large-Scale Dynamical Systems*, SIAM 2005, ch. 4 (Gramians, H2 norm); Franklin, Powell and
-Workman, *Digital Control of Dynamic Systems*, 3rd ed., 1998, sec. 6.3 (zero- and first-order
-hold equivalents).
+revisited", SIAM J. Matrix Anal. Appl. 26(4), 2005; Gantmacher, F. R., *The Theory of
+Matrices*, vol. 2, Chelsea 1959, ch. XV (the Routh-Hurwitz criterion; Hurwitz minors);
+Antoulas, A. C., *Approximation of Large-Scale Dynamical Systems*, SIAM 2005, ch. 4 (Gramians,
+H2 norm); Franklin, Powell and Workman, *Digital Control of Dynamic Systems*, 3rd ed., 1998,
+sec. 6.3 (zero- and first-order hold equivalents).
 """
 
 from __future__ import annotations
