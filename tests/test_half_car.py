@@ -379,6 +379,8 @@ def test_seat_comfort_is_the_iso_total_value_of_the_half_car():
     # about the longitudinal one: the roll term from the full car (the Jaguar has roll data)
     roll = ride.full_car.rms(JAG, "C", V, "roll_acceleration", weighting="We")
     np.testing.assert_allclose(s.roll.to("rad/s**2").magnitude, roll.magnitude, rtol=1e-14)
+    # the terms come from two road models, and the result says so
+    assert "both tracks alike" in s.note and "isotropic two-track road" in s.note
     want = np.sqrt(vert.magnitude**2 + (0.40 * pitch.magnitude) ** 2 + (0.63 * roll.magnitude) ** 2)
     np.testing.assert_allclose(s.total.to("m/s**2").magnitude, want, rtol=1e-14)
     assert [str(r) for r in s.reaction] == [

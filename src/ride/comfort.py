@@ -1150,7 +1150,8 @@ def seat_comfort(
     vertical, pitch = half_car._seat_terms(vehicle, road_class, V, xs, seat=seat, value=value)
     roll = _roll_term(vehicle, road_class, V, value=value)
     note = (
-        ""
+        "vertical and pitch from the half car (both tracks alike), roll from the full car on "
+        "the isotropic two-track road; model='full' takes all three from the full car"
         if roll is not None
         else "vertical and pitch terms only (the roll term needs roll data and ride.full_car)"
     )
