@@ -143,6 +143,14 @@ def test_csv_bad_files(tmp_path, text, err, words):
     assert isinstance(info.value, RideError)
 
 
+def test_profile_file_error_is_the_one_in_ride_errors():
+    # Defined once in ride.errors with the other errors; ride.profile and ride re-export it.
+    assert rp.ProfileFileError is ride.errors.ProfileFileError is ride.ProfileFileError
+    assert issubclass(rp.ProfileFileError, RideError)
+    assert issubclass(rp.ProfileFileError, ValueError)
+    assert "ProfileFileError" in ride.errors.__all__ and "ProfileFileError" in ride.__all__
+
+
 def test_erd_bad_files(tmp_path):
     head = ["ERDFILEV2.00", "1, 3, 1, 1, 0, 0.25, 0,", "XUNITS  m"]
     path = tmp_path / "bad.erd"

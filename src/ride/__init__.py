@@ -16,6 +16,7 @@ import importlib
 from .errors import (
     OutputError,
     ParameterError,
+    ProfileFileError,
     RideError,
     ShapeError,
     UnitsError,
@@ -78,6 +79,7 @@ __all__ = [
     "ParameterError",
     "ShapeError",
     "VehicleFileError",
+    "ProfileFileError",
     "OutputError",
     *sorted(_MODULES),
 ]

@@ -10,6 +10,7 @@ from __future__ import annotations
 __all__ = [
     "OutputError",
     "ParameterError",
+    "ProfileFileError",
     "RideError",
     "ShapeError",
     "UnitsError",
@@ -35,6 +36,10 @@ class ShapeError(RideError, ValueError):
 
 class VehicleFileError(RideError, ValueError):
     """A vehicle file or mapping is malformed: unknown, missing or duplicated key, bad value."""
+
+
+class ProfileFileError(RideError, ValueError):
+    """A profile file is malformed: header, units, a row, or the values in it."""
 
 
 class OutputError(RideError, OSError):

@@ -42,7 +42,7 @@ import numpy as np
 
 from ._io import write_atomic
 from ._results import Result
-from .errors import ParameterError, RideError, ShapeError, UnitsError
+from .errors import ParameterError, ProfileFileError, RideError, ShapeError, UnitsError
 from .units import Q_, parse_quantity, to_si, ureg
 
 __all__ = [
@@ -75,10 +75,6 @@ MAX_IRI_SPACING = 0.5
 
 _LENGTH = ureg.get_dimensionality("m")
 _HEADER = re.compile(r"^\s*(?P<name>[^\[\(]*?)\s*[\[\(]\s*(?P<unit>[^\]\)]*?)\s*[\]\)]\s*$")
-
-
-class ProfileFileError(RideError, ValueError):
-    """A profile file is malformed: header, units, a row, or the values in it."""
 
 
 # --------------------------------------------------------------------------------------------
