@@ -21,9 +21,16 @@ K / wheelbase              0.3 .. 0.6              dynamic index ~0.4 .. 1.7
 ``quarter_car_batches`` and ``vehicle_batches`` draw a whole batch of cars as array-valued
 fields, so one hypothesis example checks tens of cars through the vectorised code paths: CI
 covers thousands of cars with a few dozen examples (profiles in ``conftest.py``).
+
+``make_special`` is not a strategy: it makes one file-system object of each kind in
+``FILE_KINDS`` (regular file, FIFO, directory, socket, links to them, a dangling link, a link
+loop, a hard link) for the tests of reading and writing files; only in a temporary directory.
 """
 
 from __future__ import annotations
+
+import os
+import socket
 
 import numpy as np
 from hypothesis import strategies as st
@@ -182,3 +189,63 @@ def random_vehicles(n, seed=0):
         rear=axle(),
         pitch_radius_of_gyration=Q_(u(0.3, 0.6) * l, "m"),
     )
+
+
+#: The kinds of file-system object :func:`make_special` makes, one spelling for every test.
+FILE_KINDS = (
+    "regular",
+    "fifo",
+    "directory",
+    "socket",
+    "symlink-to-regular",
+    "symlink-to-fifo",
+    "symlink-to-directory",
+    "dangling-symlink",
+    "symlink-loop",
+    "hard-link",
+)
+
+
+def make_special(kind, path, content="old"):
+    """Make a file-system object of ``kind`` (one of :data:`FILE_KINDS`) at ``path``, which
+    must be in a temporary directory (never a real device or system file); returns a closer
+    to call when done (it closes the socket; a no-op for the other kinds).
+
+    ``content`` is the text of the regular file itself, or behind the link to a regular file
+    or the hard link. A link's target is ``path`` + ``.real`` beside it, named relatively; a
+    hard link's other name is that same ``.real`` file.
+    """
+    real = path.with_name(path.name + ".real")
+    if kind == "regular":
+        path.write_text(content)
+    elif kind == "fifo":
+        os.mkfifo(path)
+    elif kind == "directory":
+        path.mkdir()
+    elif kind == "socket":
+        sock = socket.socket(socket.AF_UNIX)
+        try:
+            sock.bind(str(path))
+        except BaseException:
+            sock.close()
+            raise
+        return sock.close
+    elif kind == "symlink-to-regular":
+        real.write_text(content)
+        path.symlink_to(real.name)
+    elif kind == "symlink-to-fifo":
+        os.mkfifo(real)
+        path.symlink_to(real.name)
+    elif kind == "symlink-to-directory":
+        real.mkdir()
+        path.symlink_to(real.name)
+    elif kind == "dangling-symlink":
+        path.symlink_to(real.name)
+    elif kind == "symlink-loop":
+        path.symlink_to(path.name)
+    elif kind == "hard-link":
+        real.write_text(content)
+        os.link(real, path)
+    else:
+        raise ValueError(f"unknown file kind {kind!r}; expected one of {FILE_KINDS}")
+    return lambda: None

@@ -45,6 +45,7 @@ import pytest
 import ride
 from ride import Q_
 from ride.errors import ParameterError, RideError, ShapeError, UnitsError
+from strategies import make_special
 
 # ---------------------------------------------------------------------------------------------
 # the public surface
@@ -1668,56 +1669,40 @@ def test_issue_14_values(category):
     assert not failures, "\n".join(failures)
 
 
-#: File-system objects for -o and for a vehicle file, made in a temporary directory (never a
-#: real device): kind -> (maker, closer).
-def _make_kind(kind, path):
-    import socket
+#: Objects for -o and for a vehicle file, made in a temporary directory (never a real device):
+#: the file-system kinds by strategies.make_special, the vehicle-file contents here.
+_CONTENT_KINDS = {
+    "over 1 MB": _GOOD_TOML + "# pad\n" * 200_000,
+    "nested 5000 deep": "x = " + "[" * 5000 + "]" * 5000 + "\n",
+    "nested 40 deep": "x = " + "[" * 40 + "]" * 40 + "\n",
+}
 
-    real = path.with_name(path.name + ".real")
-    if kind == "FIFO":
-        os.mkfifo(path)
-    elif kind == "directory":
-        path.mkdir()
-    elif kind == "socket":
-        sock = socket.socket(socket.AF_UNIX)
-        sock.bind(str(path))
-        return sock.close
-    elif kind == "symlink to a FIFO":
-        os.mkfifo(real)
-        path.symlink_to(real.name)
-    elif kind == "symlink to a directory":
-        real.mkdir()
-        path.symlink_to(real.name)
-    elif kind == "symlink loop":
-        path.symlink_to(path.name)
-    elif kind == "hard link":
-        real.write_text(_GOOD_TOML)
-        os.link(real, path)
-    elif kind == "over 1 MB":
-        path.write_text(_GOOD_TOML + "# pad\n" * 200_000)
-    elif kind == "nested 5000 deep":
-        path.write_text("x = " + "[" * 5000 + "]" * 5000 + "\n")
-    elif kind == "nested 40 deep":
-        path.write_text("x = " + "[" * 40 + "]" * 40 + "\n")
-    return lambda: None
+
+def _make_kind(kind, path):
+    """Make ``kind`` at ``path``: a vehicle file of that content, or a file-system object
+    (:data:`strategies.FILE_KINDS`; a hard link's file holds a good vehicle). A closer."""
+    if kind in _CONTENT_KINDS:
+        path.write_text(_CONTENT_KINDS[kind])
+        return lambda: None
+    return make_special(kind, path, content=_GOOD_TOML)
 
 
 OUTPUT_KINDS = [
-    "FIFO",
+    "fifo",
     "directory",
     "socket",
-    "symlink to a FIFO",
-    "symlink to a directory",
-    "symlink loop",
-    "hard link",
+    "symlink-to-fifo",
+    "symlink-to-directory",
+    "symlink-loop",
+    "hard-link",
 ]
 INPUT_KINDS = [
-    "FIFO",
+    "fifo",
     "directory",
     "socket",
-    "symlink to a FIFO",
-    "symlink to a directory",
-    "symlink loop",
+    "symlink-to-fifo",
+    "symlink-to-directory",
+    "symlink-loop",
     "over 1 MB",
     "nested 5000 deep",
     "nested 40 deep",

@@ -34,6 +34,7 @@ from hypothesis import strategies as st
 
 import ride
 from ride import cli
+from strategies import FILE_KINDS, make_special
 
 FIESTA = ride.examples.load("fiesta-s")
 FIESTA_TEXT = ride.examples.path("fiesta-s").read_text()
@@ -461,52 +462,7 @@ def test_grammar_never_evaluates_arithmetic(text):
 
 
 # ---- file types (issue 14): FIFOs, directories, links, sockets; never a real device ---------
-def _make(kind, path):
-    """A file system object of ``kind`` at ``path`` (in a tmp dir). Returns a closer."""
-    import socket
-
-    real = path.with_name(path.name + ".real")
-    if kind == "regular":
-        path.write_text("old")
-    elif kind == "fifo":
-        os.mkfifo(path)
-    elif kind == "directory":
-        path.mkdir()
-    elif kind == "socket":
-        sock = socket.socket(socket.AF_UNIX)
-        sock.bind(str(path))
-        return sock.close
-    elif kind == "symlink-to-regular":
-        real.write_text("old")
-        path.symlink_to(real.name)
-    elif kind == "symlink-to-fifo":
-        os.mkfifo(real)
-        path.symlink_to(real.name)
-    elif kind == "symlink-to-directory":
-        real.mkdir()
-        path.symlink_to(real.name)
-    elif kind == "dangling-symlink":
-        path.symlink_to(real.name)
-    elif kind == "symlink-loop":
-        path.symlink_to(path.name)
-    elif kind == "hard-link":
-        real.write_text("old")
-        os.link(real, path)
-    return lambda: None
-
-
-FILE_KINDS = [
-    "regular",
-    "fifo",
-    "directory",
-    "socket",
-    "symlink-to-regular",
-    "symlink-to-fifo",
-    "symlink-to-directory",
-    "dangling-symlink",
-    "symlink-loop",
-    "hard-link",
-]
+# make_special and FILE_KINDS (tests/strategies.py) make each kind in the test's tmp dir.
 WRITABLE = {"regular", "symlink-to-regular", "dangling-symlink"}
 
 
@@ -527,7 +483,7 @@ def test_output_to_every_file_type(tmp_path, monkeypatch, kind):
     """-o on each kind: regular files and links to them are replaced (links kept as links);
     anything else is refused with exit 2 and left exactly as it was; no temporary remains."""
     monkeypatch.chdir(tmp_path)
-    close = _make(kind, tmp_path / "out")
+    close = make_special(kind, tmp_path / "out")
     try:
         before = _snapshot(tmp_path)
         status, _, err = run_cli(["report", "fiesta-s", "-o", "out"])
@@ -551,7 +507,7 @@ def test_vehicle_input_of_every_file_type(tmp_path, kind):
     """A vehicle 'file' of each kind: read if it is (a link to) a regular file, else one
     VehicleFileError; a FIFO never blocks (O_NONBLOCK, refused before reading)."""
     path = tmp_path / "car.toml"
-    close = _make(kind, path)
+    close = make_special(kind, path)
     try:
         if kind in ("regular", "symlink-to-regular", "hard-link"):
             path.resolve().write_text(FIESTA_TEXT)
