@@ -694,3 +694,35 @@ def test_weighted_rms_does_not_depend_on_the_butterworth_split(monkeypatch):
         np.testing.assert_allclose(got, ref, rtol=1e-9)
         one = fc.rms(car, "D", V[1:], "roll_acceleration", weighting="We").magnitude
         np.testing.assert_allclose(one, ref[1:], rtol=1e-9)
+
+
+@pytest.mark.parametrize("weighting", [None, "We", "Wk"])
+def test_filters_by_poles_and_residues_equal_the_cascaded_filters(monkeypatch, weighting):
+    """The exact parts take the weighting and the Butterworth high-pass by their poles and
+    residues on one decomposition of the 14-state model; the fallback (a weighting whose poles
+    meet the Butterworth's) cascades them as states. Forced onto the fallback, every output of
+    random array-valued cars agrees with the kernel route to 1e-9."""
+    rng = np.random.default_rng(21)
+    car = jaguar()
+    cars = car.replace(
+        **{
+            "front.wheel_rate": car.front.wheel_rate * rng.uniform(0.7, 1.4, 6),
+            "rear.damping": car.rear.damping * rng.uniform(0.6, 1.5, 6),
+        }
+    )
+    V = Q_([40.0, 110.0], "km/h")
+    outputs = ["roll_acceleration", "acceleration", "pitch_acceleration"]
+    if weighting is None:
+        outputs += ["roll", "travel_front_left", "tire_load_rear_right"]
+    kernel = {o: fc.rms(cars, "C", V, o, weighting=weighting).magnitude for o in outputs}
+
+    def refuse(weighting, fc_=None):
+        if fc_ is not None:
+            raise ride.errors.ParameterError("weight_kernel: the filter's poles must be distinct")
+        return real(weighting)
+
+    real = fc._kernel
+    monkeypatch.setattr(fc, "_kernel", refuse)
+    for o in outputs:
+        cascaded = fc.rms(cars, "C", V, o, weighting=weighting).magnitude
+        np.testing.assert_allclose(cascaded, kernel[o], rtol=1e-9, err_msg=o)

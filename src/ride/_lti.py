@@ -178,9 +178,10 @@ def eig(A):
     return lam.astype(complex), V.astype(complex)
 
 
-def residues(A, B, c):
+def residues(A, B, c, *, modal=None):
     """Poles and residues of ``c (sI - A)^-1 B``: ``lam`` (..., n) and ``r`` (..., n, m) with
-    ``c (sI - A)^-1 B_i = sum_p r_pi / (s - lam_p)`` (one eigen-decomposition, :func:`eig`).
+    ``c (sI - A)^-1 B_i = sum_p r_pi / (s - lam_p)`` (one eigen-decomposition, :func:`eig`, or
+    the caller's ``modal`` ``(lam, V)`` of it).
 
     Examples
     --------
@@ -188,7 +189,7 @@ def residues(A, B, c):
     >>> lam.real.tolist(), r.real.tolist()
     ([-2.0], [[3.0]])
     """
-    lam, V = eig(A)
+    lam, V = eig(A) if modal is None else modal
     bh = np.linalg.solve(V, np.asarray(B, dtype=float))  # V^-1 B (batch broadcast)
     ch = np.einsum("...i,...ip->...p", np.asarray(c, dtype=float), V)
     return lam, ch[..., :, None] * bh
@@ -689,10 +690,12 @@ def white_velocity_variance(A, B, c, d, delays, e=None, *, weight=None):
     return white_velocity_variances(A, B, [(c, d, e, weight)], delays)[0]
 
 
-def white_velocity_variances(A, B, outputs, delays):
+def white_velocity_variances(A, B, outputs, delays, *, modal=None):
     """:func:`white_velocity_variance` of several outputs of one system: ``outputs`` a sequence
-    of ``(c, d, e, weight)`` (``e``, ``weight`` may be None); one eigen-decomposition of ``A``
-    serves them all. Returns a list, one array per output.
+    of ``(c, d, e, weight)`` or ``(c, d, e, weight, gains)`` (``e``, ``weight`` may be None;
+    ``gains`` (m,) multiply the inputs, i.e. the columns of ``B`` and of ``d``, ``e``); one
+    eigen-decomposition of ``A`` serves them all, or ``modal`` ``(lam, V)`` of :func:`eig`
+    given by a caller that needs it too. Returns a list, one array per output.
 
     >>> A, B = [[-1.0]], [[1.0]]
     >>> [float(x) for x in white_velocity_variances(A, B, [([1.0], [-1.0], None, None)] * 2, [0.0])]
@@ -700,15 +703,11 @@ def white_velocity_variances(A, B, outputs, delays):
     """
     A = np.asarray(A, dtype=float)
     B = np.asarray(B, dtype=float)
-    outs = [
-        (
-            np.asarray(c, dtype=float),
-            np.asarray(d, dtype=float),
-            None if e is None else np.asarray(e, dtype=float),
-            w,
-        )
-        for c, d, e, w in outputs
-    ]
+    outs = []
+    for c, d, e, w, *g in outputs:
+        g = np.asarray(g[0], dtype=float) if g else 1.0
+        e = None if e is None else np.asarray(e, dtype=float) * g
+        outs.append((np.asarray(c, dtype=float), np.asarray(d, dtype=float) * g, e, w, g))
     tau = np.asarray(delays, dtype=float)
     batch = np.broadcast_shapes(
         A.shape[:-2],
@@ -723,18 +722,20 @@ def white_velocity_variances(A, B, outputs, delays):
     extra = tau.shape[len(batch) : -1]
     flat = lambda x, tail: np.broadcast_to(x, (*batch, *tail)).reshape(count, *tail)  # noqa: E731
     Af, Bf = flat(A, (n, n)), flat(B, (n, m))
+    if modal is not None:
+        lam_f, V_f = flat(modal[0], (n,)), flat(modal[1], (n, n))
     tf = np.broadcast_to(tau, (*batch, *extra, m)).reshape(count, *extra, m)
     flats = [
-        (flat(c, (n,)), flat(d, (m,)), None if e is None else flat(e, (m,)), w)
-        for c, d, e, w in outs
+        (flat(c, (n,)), flat(d, (m,)), None if e is None else flat(e, (m,)), w, g)
+        for c, d, e, w, g in outs
     ]
     result = np.empty((len(outs), count, *extra))
     for j in range(0, count, _BLOCK):  # blocks of systems: the modal temporaries stay bounded
         s = slice(j, j + _BLOCK)
-        lam, V = eig(Af[s])  # one eigen-decomposition for every output
+        lam, V = eig(Af[s]) if modal is None else (lam_f[s], V_f[s])  # once for every output
         bh = np.linalg.solve(V, Bf[s])
-        for i, (c, d, e, w) in enumerate(flats):  # over the outputs
-            r = np.einsum("...i,...ip->...p", c[s], V)[..., :, None] * bh
+        for i, (c, d, e, w, g) in enumerate(flats):  # over the outputs
+            r = np.einsum("...i,...ip->...p", c[s], V)[..., :, None] * (bh * g)
             result[i, s] = _white_variance(lam, r, d[s], tf[s], None if e is None else e[s], w)
     return list(result.reshape(len(outs), *batch, *extra))
 

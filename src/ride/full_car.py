@@ -529,32 +529,83 @@ def _realise(mo, out, weighting):
     return A, B, c, d, e
 
 
-def _isotropic_variance(mo, out, v, level, weighting=None, gamma=None):
-    """The variance of ``out`` on a road with the isotropic coherence (module docstring),
-    batch + V; ``gamma(n, d)`` replaces the coherence (tests: an exactly solvable one).
+def _kernel(weighting, fc=None):
+    """The filter of an exact part as a :class:`ride._lti.WeightKernel`: the ISO 2631-1
+    weighting (``None``: none) times, with ``fc``, the 4th-order Butterworth high-pass of
+    :func:`_butterworth_hp`; ``None`` when there is neither."""
+    from . import comfort
 
-    The exact parts use the realisations of the two mirror parts of :func:`_parts` with the
-    weighting cascaded (each its own state space: a cascaded filter is driven by its part);
-    the grid uses the unweighted output and multiplies by ``|W(j 2 pi f)|^2``."""
-    sys_s, sys_a = (_realise(mo, part, weighting) for part in _parts(out))
+    if fc is None:
+        return None if weighting is None else comfort._weight_kernel(comfort._params(weighting))
+    num, den = comfort.weighting_polynomials(weighting) if weighting else (np.ones(1), np.ones(1))
+    wc = _TWO_PI * fc
+    for z in (math.sin(math.pi / 8), math.cos(math.pi / 8)):  # the two sections
+        num, den = np.polymul(num, [1.0, 0.0, 0.0]), np.polymul(den, [1.0, 2 * z * wc, wc * wc])
+    return _lti.weight_kernel(num, den)
+
+
+def _exact_parts(mo, out, tau, weighting, fc, modal):
+    """``int h^2`` of the in-phase part (both tracks alike) through the weighting, and of the
+    in-phase and the opposite-phase parts through the weighting and the Butterworth high-pass
+    at ``fc``: one decomposition of the model for the three (the filters by their poles and
+    residues, :func:`ride._lti.white_velocity_variances`). A weighting whose poles meet the
+    Butterworth's (not distinct) falls back to the filters cascaded as states."""
+    A, B = mo.state_space()
+    sym, anti = (_output_map(mo, part) for part in _parts(out))
+    try:
+        kw, kwb = _kernel(weighting), _kernel(weighting, fc)
+    except ParameterError:
+        sys_s, sys_a = (_realise(mo, part, weighting) for part in _parts(out))
+        butter = _butterworth_hp(fc)
+        both = [_cascade_all(sys_s, butter), _cascade_all(sys_a, butter)]
+        return (
+            _energy(*sys_s, tau, _SIGNS_S),
+            _energy(*both[0], tau, _SIGNS_S),
+            _energy(*both[1], tau, _SIGNS_D),
+        )
+    outs = [(*sym, kw, _SIGNS_S), (*sym, kwb, _SIGNS_S), (*anti, kwb, _SIGNS_D)]
+    return _lti.white_velocity_variances(A, B, outs, tau, modal=modal)
+
+
+def _cascade_all(sys, sections):
+    for sec in sections:  # the filter's two sections
+        sys = _lti.cascade(*sys[:4], *sec, e=sys[4])
+    return sys
+
+
+def _output_map(mo, out):
+    """``(c, d, e)`` of ``out``; the two-track integral needs ``e = 0`` (checked)."""
+    c, d, e = mo.output_map(out)
+    e = np.zeros_like(d) if e is None else e
+    if np.any(e != 0.0):  # no full-car output feeds the road velocity through (kept honest)
+        raise ParameterError(
+            "the two-track integral needs an output without road-velocity feedthrough"
+        )
+    return c, d, e
+
+
+def _isotropic_variance(mo, out, v, level, weighting=None, gamma=None, modal=None):
+    """The variance of ``out`` on a road with the isotropic coherence (module docstring),
+    batch + V; ``gamma(n, d)`` replaces the coherence (tests: an exactly solvable one);
+    ``modal`` the model's eigen-decomposition when the caller has it.
+
+    The exact parts are the mirror parts of :func:`_parts` through the weighting (and the
+    Butterworth high-pass), by :func:`_exact_parts`; the grid uses the unweighted output and
+    multiplies by ``|W(j 2 pi f)|^2``."""
+    A = mo.state_space()[0]
+    modal = _lti.eig(A) if modal is None else modal
     tau = mo.delays(v)
-    var_s = _energy(*sys_s, tau, _SIGNS_S)
     dm = _mean_track(mo)
     l = mo.geometry["wheelbase"]
     n_lo = _A_LO / (_TWO_PI * np.max(dm))
     n_hi = _A_HI / (_TWO_PI * np.min(dm))
     fc = n_hi * np.min(v) / _BUTTER_RATIO
-
-    def butter(sys):
-        for sec in _butterworth_hp(fc):
-            sys = _lti.cascade(*sys[:4], *sec, e=sys[4])
-        return sys
-
-    wx = _energy(*butter(sys_s), tau, _SIGNS_S) - _energy(*butter(sys_a), tau, _SIGNS_D)
+    var_s, wx_s, wx_a = _exact_parts(mo, out, tau, weighting, fc, modal)
+    wx = wx_s - wx_a
     # the modal form once per vehicle (as _lti.freqresp): H_i(s) = sum_p r_pi / (s - lam_p) + d_i
     A, B, c, d, _ = _realise(mo, out, None)
     weight = None if weighting is None else _weighting_ss(weighting)
-    lam, r = _lti.residues(A, B, c)
+    lam, r = _lti.residues(A, B, c, modal=modal)
     n_modes = _BELOW_MODES * np.min(np.abs(lam)) / _TWO_PI / np.max(v)
     nodes, weights = _grid(n_lo, n_hi, float(np.max(l)), max(n_modes, 2.0 * n_lo))
     batch, nv = lam.shape[:-1], v.ndim
@@ -562,7 +613,9 @@ def _isotropic_variance(mo, out, v, level, weighting=None, gamma=None):
     r_x = np.reshape(r, (*batch, *(1,) * nv, *r.shape[-2:]))
     d_x = np.reshape(np.broadcast_to(d, (*batch, 4)), (*batch, *(1,) * nv, 1, 4))
     tau_x = tau[..., None, :]  # batch + V + (1, 4)
-    dmb = np.reshape(dm, (*np.shape(dm), *(1,) * (nv + 1)))
+    # the coherence depends on the track only: evaluated once per distinct track width
+    tracks, which = np.unique(np.ravel(dm), return_inverse=True)
+    which = np.reshape(which, np.shape(dm))
     total = np.zeros((*batch, *v.shape))
     per = max(1, int(np.prod((*batch, *v.shape), dtype=np.int64)) * A.shape[-1])
     step = max(16, _CHUNK // per)
@@ -570,10 +623,11 @@ def _isotropic_variance(mo, out, v, level, weighting=None, gamma=None):
         n = nodes[j : j + step]
         f = v[..., None] * n  # V.shape + (F,)
         s = 1j * _TWO_PI * f
-        H = np.einsum("...fp,...pm->...fm", 1.0 / (s[..., None] - lam_x), r_x) + d_x
+        H = (1.0 / (s[..., None] - lam_x)) @ r_x + d_x  # batch + V + (F, 4)
         H = H * np.exp(-s[..., None] * tau_x)  # batch + V + (F, 4); e = 0 (checked)
         HL, HR = H[..., 0] + H[..., 2], H[..., 1] + H[..., 3]
-        gam = (_road.coherence_si if gamma is None else gamma)(n, dmb)
+        table = (_road.coherence_si if gamma is None else gamma)(n, tracks[:, None])  # (T, F)
+        gam = np.reshape(table[which], (*np.shape(dm), *(1,) * nv, n.size))
         W = 1.0 / (1.0 + (fc / f) ** 8)
         X = 4.0 * (HL * np.conj(HR)).real / (_TWO_PI * f) ** 2  # |H_S|^2 - |H_D|^2, velocity
         if weight is not None:
@@ -590,18 +644,20 @@ def _variance(mo, out, v, level, kind, c, weighting=None, name=""):
     ``level`` (batch + V.shape), coherence ``(kind, c)`` as :func:`_coherence_arg`."""
     if weighting is not None:
         _weighting_ss(weighting)  # an unknown weighting is refused before any work
-    A = mo.state_space()[0]
-    if not np.all(_lti._stable(_lti.eig(A)[0])):
+    A, B = mo.state_space()
+    modal = _lti.eig(A)  # once: the stability test, the exact parts and the grid's modal form
+    if not np.all(_lti._stable(modal[0])):
         raise _undamped(name)
     if kind == "constant":
-        sys_s, sys_a = (_realise(mo, part, weighting) for part in _parts(out))
-        tau = mo.delays(v)
-        var = 0.5 * level * _energy(*sys_s, tau, _SIGNS_S)
+        sym, anti = (_output_map(mo, part) for part in _parts(out))
+        kw = _kernel(weighting)
+        outs = [(*sym, kw, _SIGNS_S), (*anti, kw, _SIGNS_D)]
+        var_s, var_d = _lti.white_velocity_variances(A, B, outs, mo.delays(v), modal=modal)
+        var = 0.5 * level * var_s
         if c < 1.0:
-            var_d = 0.5 * level * _energy(*sys_a, tau, _SIGNS_D)
-            var = 0.5 * (1.0 + c) * var + 0.5 * (1.0 - c) * var_d
+            var = 0.5 * (1.0 + c) * var + 0.5 * (1.0 - c) * 0.5 * level * var_d
         return var
-    return _isotropic_variance(mo, out, v, level, weighting)
+    return _isotropic_variance(mo, out, v, level, weighting, modal=modal)
 
 
 def rms(

@@ -353,12 +353,15 @@ def random_profile(length, dx, road_class, *, seed=None, value="mean", w=2.0):
 # --- two tracks ----------------------------------------------------------------------------------
 def coherence_si(n, d, w=2.0):
     """:func:`coherence` on SI floats: ``n`` in cycles/m, track width ``d`` in m (broadcast)."""
-    from scipy.special import gamma, kv  # scipy only when two tracks are asked for
+    from scipy.special import gamma, k1, kv  # scipy only when two tracks are asked for
 
     nu = 0.5 * np.asarray(w, dtype=float)
     a = _TWO_PI * np.asarray(n, dtype=float) * np.asarray(d, dtype=float)
     with np.errstate(invalid="ignore", over="ignore", under="ignore"):
-        g = 2.0 * (0.5 * a) ** nu * kv(nu, a) / gamma(nu)
+        if np.ndim(nu) == 0 and nu == 1.0:  # w = 2: a K_1(a) (K_1 is ~100x faster than K_nu)
+            g = a * k1(a)
+        else:
+            g = 2.0 * (0.5 * a) ** nu * kv(nu, a) / gamma(nu)
     # a = 0: the limit 1 (kv is inf there); a large: kv underflows to 0 (the limit)
     return np.where(a > 0.0, np.nan_to_num(g, nan=0.0, posinf=0.0), 1.0)
 
