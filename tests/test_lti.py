@@ -337,3 +337,52 @@ def test_h2_weighted_hands_cancelling_sums_to_the_routh_table(monkeypatch):
         float(_lti.h2_rational(np.polymul(num[0], wn), np.polymul(p, wd))) for p in (fast, slow)
     ]
     np.testing.assert_allclose(got, want, rtol=1e-10)
+
+
+def test_dense_variance_equals_the_modal_sums_where_both_hold():
+    """The fallback for nearly coincident modes (Kronecker-solved Gramians, expm, the weighting
+    cascaded from its poles and residues) against the modal sums on well-separated random
+    systems: with delays, steps (H_i(0) != 0, sum 0) and, weighted, a velocity feedthrough."""
+    from ride import comfort
+
+    rng = np.random.default_rng(12)
+    M, C, K, F0, F1 = _random_stable(rng, 12, 4, 2)
+    A, B = _lti.second_order(M, C, K, F0, F1)
+    c = rng.normal(size=(12, 4))
+    H0 = -np.einsum("ka,kai->ki", c, np.linalg.solve(A, B))
+    d = np.stack([np.zeros(12), -(H0[:, 0] + H0[:, 1])], axis=-1)  # sum_i H_i(0) = 0
+    tau = np.broadcast_to([[0.0, 0.3], [0.2, 0.0]], (12, 2, 2))
+    want = _lti.white_velocity_variance(A, B, c, d, tau)
+    got = _lti._dense_variance(A, B, c, d, tau, None, None)
+    np.testing.assert_allclose(got, want, rtol=1e-9)
+    kernel = _lti.weight_kernel(*comfort.weighting_polynomials("Wk"))
+    e = rng.normal(size=(12, 2))
+    want = _lti.white_velocity_variance(A, B, c, d, tau, e, weight=kernel)
+    got = _lti._dense_variance(A, B, c, d, tau, e, kernel)
+    np.testing.assert_allclose(got, want, rtol=1e-9)
+
+
+@pytest.mark.parametrize("gap", [0.0, 1e-9, 1e-6, 1e-4, 3e-3])
+def test_a_mode_on_a_weighting_pole_or_a_double_root(gap):
+    """A mode at (or next to) a pole of We, and a critically damped mode (a double root): the
+    modal sums alone lose ~1e-16 / gap^2 (at gap 1e-6 they were 1e-3 off, at 0 they gave 0);
+    the systems are sent to the dense route, and the variance equals the Routh table of the
+    polynomials (which needs no roots) to 1e-10 on both sides of the threshold."""
+    from ride import comfort
+
+    wn, wd = comfort.weighting_polynomials("We")
+    kernel = _lti.weight_kernel(wn, wd)
+    q = kernel.poles[np.argmin(np.abs(np.abs(kernel.poles) - 2 * np.pi))]  # the 1 Hz pair
+    lam = q * (1.0 + gap)
+    w0, zeta = abs(lam), -lam.real / abs(lam)
+    A = np.array([[0.0, 1.0], [-(w0**2), -2 * zeta * w0]])
+    B, c, d = np.array([[0.0], [1.0]]), np.array([0.0, 1.0]), np.array([0.0])
+    # the velocity through c (sI - A)^-1 B = s / D gives K = 1 / D: W / D
+    got = float(_lti.white_velocity_variance(A, B, c, d, [0.0], weight=kernel))
+    want = float(_lti.h2_rational(wn, np.polymul([1.0, 2 * zeta * w0, w0**2], wd)))
+    assert got == pytest.approx(want, rel=1e-10)
+    zeta = 1.0 + gap  # critically damped at gap 0: one double root
+    A = np.array([[0.0, 1.0], [-36.0, -12.0 * zeta]])
+    got = float(_lti.white_velocity_variance(A, 36.0 * B, c, d, [0.0]))
+    want = float(_lti.h2_rational([36.0], [1.0, 12.0 * zeta, 36.0]))
+    assert got == pytest.approx(want, rel=1e-10)

@@ -480,6 +480,29 @@ class WeightKernel:
         """``W(s)`` at complex ``s`` (any shape)."""
         return np.polyval(self.num, s) / np.polyval(self.den, s)
 
+    def state_space(self):
+        """``(A, B, c, d)``: ``W`` realised from its poles and residues, for cascading: a real
+        pole ``q`` as ``x' = q x + u``, ``y = rho x``; a pair ``sigma +- j omega`` as the block
+        ``[[sigma, omega], [-omega, sigma]]``, input ``[1, 0]``, output ``2 [Re rho, Im rho]``
+        (well scaled, unlike the companion form of the product polynomial)."""
+        blocks, cs = [], []
+        for q, rho in zip(self.poles, self.residues, strict=True):  # over the filter's poles
+            if q.imag == 0.0:
+                blocks.append(np.array([[q.real]]))
+                cs.append([rho.real])
+            elif q.imag > 0.0:
+                blocks.append(np.array([[q.real, q.imag], [-q.imag, q.real]]))
+                cs.append([2.0 * rho.real, 2.0 * rho.imag])
+        n = sum(b.shape[0] for b in blocks)
+        A = np.zeros((n, n))
+        B = np.zeros((n, 1))
+        i = 0
+        for blk in blocks:
+            A[i : i + blk.shape[0], i : i + blk.shape[0]] = blk
+            B[i, 0] = 1.0
+            i += blk.shape[0]
+        return A, B, np.concatenate(cs), np.float64(0.0)
+
 
 def weight_kernel(num, den):
     """The :class:`WeightKernel` of the filter ``W = num / den`` (descending coefficients).
@@ -734,10 +757,90 @@ def white_velocity_variances(A, B, outputs, delays, *, modal=None):
         s = slice(j, j + _BLOCK)
         lam, V = eig(Af[s]) if modal is None else (lam_f[s], V_f[s])  # once for every output
         bh = np.linalg.solve(V, Bf[s])
+        # modes (or a mode and a filter pole) that nearly coincide: the modal sums lose
+        # ~1e-16 / separation^2; those few systems are solved without the modes
+        close = _close_poles(lam)
         for i, (c, d, e, w, g) in enumerate(flats):  # over the outputs
             r = np.einsum("...i,...ip->...p", c[s], V)[..., :, None] * (bh * g)
-            result[i, s] = _white_variance(lam, r, d[s], tf[s], None if e is None else e[s], w)
+            out = _white_variance(lam, r, d[s], tf[s], None if e is None else e[s], w)
+            near = close if w is None else close | _close_poles(lam, w.poles)
+            if np.any(near):
+                k = np.flatnonzero(near) + j
+                out[near] = _dense_variance(
+                    Af[k], Bf[k] * g, c[k], d[k], tf[k], None if e is None else e[k], w
+                )
+            result[i, s] = out
     return list(result.reshape(len(outs), *batch, *extra))
+
+
+#: Relative separation of two modes (or a mode and a filter pole) below which the modal sums
+#: give way to :func:`_dense_variance` (their rounding grows like 1e-16 / separation^2)
+_SEPARATION = 1e-3
+
+
+def _close_poles(lam, poles=None):
+    """Systems (batch) with two modes closer than :data:`_SEPARATION` relative to their size (a
+    near-critical mode, a double root), or with ``poles``: a mode that close to one of them."""
+    if poles is None:
+        gap = np.abs(lam[..., :, None] - lam[..., None, :])
+        # the diagonal (a mode and itself) always counts: more than n means a close pair
+        count = np.sum(gap <= _SEPARATION * np.abs(lam)[..., :, None], axis=(-1, -2))
+        near = count > lam.shape[-1]
+    else:
+        gap = np.abs(lam[..., :, None] - poles)
+        near = np.any(gap < _SEPARATION * np.abs(poles), axis=(-1, -2))
+    return near & np.all(np.isfinite(lam), axis=-1)
+
+
+def _dense_variance(A, B, c, d, tau, e, weight):
+    """:func:`white_velocity_variance` of the systems (k, n, n) without an eigen-decomposition,
+    for the few whose modes nearly coincide: the weighting cascaded as states
+    (:func:`cascade`), the cross-Gramians ``A X + X A^T + B_i B_j^T = 0`` by the Kronecker
+    solve, ``e^{A D}`` by :func:`expm`, and the step terms of the docstring with
+    ``int_D^inf g_i = -c_g A^-1 e^{A D} B_i`` (``c_g = c A^-1``)."""
+    if weight is not None:
+        Aw, Bw, cw, dw = weight.state_space()
+        A, B, c, d, e = cascade(A, B, c, d, Aw, Bw, cw, dw, e)
+    k, n, m = A.shape[0], A.shape[-1], B.shape[-1]
+    eye = np.eye(n)
+    L = np.einsum("ab,kcd->kacbd", eye, A) + np.einsum("kac,bd->kabcd", A, eye)
+    L = L.reshape(k, n * n, n * n)  # (A X + X A^T) in row-major vec(X)
+    rhs = -np.einsum("kai,kbj->kabij", B, B).reshape(k, n * n, m * m)
+    X = np.linalg.solve(L, rhs).reshape(k, n, n, m, m)  # X[..., i, j]: inputs i, j
+    cg = np.linalg.solve(np.swapaxes(A, -1, -2), c[..., None])[..., 0]  # c A^-1
+    H0 = d - np.einsum("ka,kai->ki", cg, B)
+    extra = tau.shape[1:-1]
+    cx = np.reshape(cg, (k, *(1,) * len(extra), n))
+    Ax = np.reshape(A, (k, *(1,) * len(extra), n, n))
+    Xx = np.reshape(X, (k, *(1,) * len(extra), n, n, m, m))
+    total = 0.0
+    tails = {}
+    for i in range(m):  # over the pairs of inputs, not the data
+        for j in range(m):
+            dt = tau[..., j] - tau[..., i]
+            E = expm(Ax * np.abs(dt)[..., None, None])
+            late = np.einsum("...a,...ab,...bc,...c->...", cx, E, Xx[..., i, j], cx)
+            early = np.einsum("...a,...ab,...bc,...c->...", cx, E, Xx[..., j, i], cx)
+            total = total + np.where(dt >= 0, late, early)
+            # int_{max(0, tau_j - tau_i)}^inf g_i, for the step of input j
+            Ed = np.where((dt >= 0)[..., None, None], E, eye)
+            Bi = np.reshape(B[..., i], (k, *(1,) * len(extra), n, 1))
+            Ab = np.linalg.solve(Ax, Ed @ Bi)[..., 0]  # A^-1 e^{A D} B_i
+            tails[i, j] = -np.einsum("...a,...a->...", cx, Ab)
+    # H_i(0) is a difference of terms of size |d_i| + |c_g| |B_i|: zero to rounding of those
+    size = np.linalg.norm(cg, axis=-1)[..., None] * np.linalg.norm(B, axis=-2)
+    scale = np.max(np.abs(d) + size, axis=-1) + 1e-300
+    closed = np.reshape(np.abs(np.sum(H0, axis=-1)) <= 1e-9 * scale, (k, *(1,) * len(extra)))
+    H0x = np.reshape(H0, (k, *(1,) * len(extra), m))
+    step = -np.einsum(
+        "...k,...l,...kl->...", H0x, H0x, np.maximum(tau[..., :, None], tau[..., None, :])
+    )
+    cross = sum(2.0 * H0x[..., j] * tails[i, j] for i in range(m) for j in range(m))
+    total = np.where(closed, total + step + cross, np.inf)
+    if e is not None:
+        fed = np.reshape(np.any(np.asarray(e) != 0.0, axis=-1), (k, *(1,) * len(extra)))
+        total = np.where(fed, np.inf, total)
+    return np.maximum(total, 0.0)
 
 
 def _white_variance(lam, r, d, tau, e, weight):
