@@ -189,32 +189,6 @@ def test_tf2ss_and_cascade():
         _lti.tf2ss([1.0, 2.0, 3.0], [1.0, 2.0])
 
 
-def test_h2_rational_matches_the_modal_lyapunov_solution():
-    """Astrom's Routh-table recursion against h2_norm_squared (modal Lyapunov) on random
-    stable systems of order 1-12 whose poles span four decades (as a weighted quarter car's)."""
-    from scipy import signal
-
-    rng = np.random.default_rng(4)
-    worst = 0.0
-    for _ in range(300):
-        n = int(rng.integers(1, 13))
-        k = n // 2
-        roots = list(-rng.uniform(0.05, 3, n - 2 * k) * 10 ** rng.uniform(-1, 3, n - 2 * k))
-        for _ in range(k):
-            wn, z = 10 ** rng.uniform(-0.5, 2.8), rng.uniform(0.05, 1)
-            im = wn * np.sqrt(1 - z * z)
-            roots += [complex(-z * wn, im), complex(-z * wn, -im)]
-        den = np.poly(roots).real * rng.uniform(0.1, 10)
-        num = rng.normal(size=int(rng.integers(1, n + 1)))
-        A, B, C, _ = signal.tf2ss(num, den)
-        want = _lti.h2_norm_squared(A, B, C[0])
-        worst = max(worst, abs(float(_lti.h2_rational(num, den)) / want - 1))
-    assert worst < 1e-9  # two exact methods: rounding of order-12 polynomials only
-    batch = _lti.h2_rational(np.array([[1.0], [2.0]]), np.array([[1.0, 2.0], [1.0, 4.0]]))
-    np.testing.assert_allclose(batch, [0.25, 0.5])
-    assert np.isnan(_lti.h2_rational([1.0], [1.0, 0.0, 4.0]))  # undamped: not stable
-
-
 def _random_poly(rng, n):
     """A stable real polynomial of degree n whose roots span four decades."""
     k = n // 2
@@ -224,6 +198,26 @@ def _random_poly(rng, n):
         im = wn * np.sqrt(1 - z * z)
         roots += [complex(-z * wn, im), complex(-z * wn, -im)]
     return np.poly(roots).real * rng.uniform(0.1, 10)
+
+
+def test_h2_rational_matches_the_modal_lyapunov_solution():
+    """Astrom's Routh-table recursion against h2_norm_squared (modal Lyapunov) on random
+    stable systems of order 1-12 whose poles span four decades (as a weighted quarter car's)."""
+    from scipy import signal
+
+    rng = np.random.default_rng(4)
+    worst = 0.0
+    for _ in range(300):
+        n = int(rng.integers(1, 13))
+        den = _random_poly(rng, n)
+        num = rng.normal(size=int(rng.integers(1, n + 1)))
+        A, B, C, _ = signal.tf2ss(num, den)
+        want = _lti.h2_norm_squared(A, B, C[0])
+        worst = max(worst, abs(float(_lti.h2_rational(num, den)) / want - 1))
+    assert worst < 1e-9  # two exact methods: rounding of order-12 polynomials only
+    batch = _lti.h2_rational(np.array([[1.0], [2.0]]), np.array([[1.0, 2.0], [1.0, 4.0]]))
+    np.testing.assert_allclose(batch, [0.25, 0.5])
+    assert np.isnan(_lti.h2_rational([1.0], [1.0, 0.0, 4.0]))  # undamped: not stable
 
 
 @pytest.mark.parametrize("name", ["Wk", "We", "Wd", "Wc", "Wf", "Wj"])

@@ -586,9 +586,8 @@ def h2_weighted(num, den, kernel, *, axis=-1):
     r = [np.zeros(shape) for _ in range(n)]
     for i in range(m):  # i <= j, i + j even: (-1)^j b_i b_j, counted twice when i < j
         for j in range(i, m, 2):
-            r[(i + j) // 2] = r[(i + j) // 2] + ((0.5 if i == j else 1.0) * (-1) ** j) * (
-                b[i] * b[j]
-            )
+            coef = (0.5 if i == j else 1.0) * (-1.0) ** j
+            r[(i + j) // 2] = r[(i + j) // 2] + coef * (b[i] * b[j])
     with np.errstate(divide="ignore", invalid="ignore", over="ignore"):
         for p in range(n - 1):  # Gaussian elimination without pivoting, on the nonzeros only
             cols = [q for q in range(p + 1, n) if (p, q) in M]
@@ -648,13 +647,16 @@ def _h2_cascade(num, den, kernel, mask, shape):
     """:func:`h2_rational` of ``N Wn / D Wd`` for the systems where ``mask`` (coefficients
     first, descending)."""
     pick = lambda x: np.broadcast_to(x, (x.shape[0], *shape))[:, mask]  # noqa: E731
-    prod = lambda p, q: np.stack(  # noqa: E731 (batched p times the fixed q)
-        [
-            sum(q[j] * p[i - j] for j in range(len(q)) if 0 <= i - j < len(p))
-            for i in range(len(p) + len(q) - 1)
-        ]
-    )
-    return h2_rational(prod(pick(num), kernel.num), prod(pick(den), kernel.den), axis=0)
+    return h2_rational(_times(pick(num), kernel.num), _times(pick(den), kernel.den), axis=0)
+
+
+def _times(p, q):
+    """The polynomials ``p`` (coefficients first, (len, k)) times the fixed ``q``, both
+    descending: one product with the convolution matrix of ``q``."""
+    T = np.zeros((len(p) + len(q) - 1, len(p)))
+    for j, qj in enumerate(q):  # over q's few coefficients
+        T[j : j + len(p)] += qj * np.eye(len(p))
+    return T @ p
 
 
 def white_velocity_variance(A, B, c, d, delays, e=None, *, weight=None):
