@@ -200,6 +200,13 @@ def _random_poly(rng, n):
     return np.poly(roots).real * rng.uniform(0.1, 10)
 
 
+def _random_rational(rng, top):
+    """``(num, den)``: a strictly proper N / D of random order 1 to ``top - 1``."""
+    n = int(rng.integers(1, top))
+    den = _random_poly(rng, n)
+    return rng.normal(size=int(rng.integers(1, n + 1))), den
+
+
 def test_h2_rational_matches_the_modal_lyapunov_solution():
     """Astrom's Routh-table recursion against h2_norm_squared (modal Lyapunov) on random
     stable systems of order 1-12 whose poles span four decades (as a weighted quarter car's)."""
@@ -208,9 +215,7 @@ def test_h2_rational_matches_the_modal_lyapunov_solution():
     rng = np.random.default_rng(4)
     worst = 0.0
     for _ in range(300):
-        n = int(rng.integers(1, 13))
-        den = _random_poly(rng, n)
-        num = rng.normal(size=int(rng.integers(1, n + 1)))
+        num, den = _random_rational(rng, 13)
         A, B, C, _ = signal.tf2ss(num, den)
         want = _lti.h2_norm_squared(A, B, C[0])
         worst = max(worst, abs(float(_lti.h2_rational(num, den)) / want - 1))
@@ -232,9 +237,7 @@ def test_h2_weighted_matches_the_routh_table_of_the_cascade(name):
     rng = np.random.default_rng(11)
     worst = 0.0
     for _ in range(120):
-        n = int(rng.integers(1, 9))
-        den = _random_poly(rng, n)
-        num = rng.normal(size=int(rng.integers(1, n + 1)))
+        num, den = _random_rational(rng, 9)
         want = float(_lti.h2_rational(np.polymul(num, wn), np.polymul(den, wd)))
         worst = max(worst, abs(float(_lti.h2_weighted(num, den, kernel)) / want - 1))
     assert worst < 1e-9
