@@ -592,3 +592,32 @@ def test_weighted_rms_off_w2_is_finite_and_continuous_at_w2(output, weighting):
     np.testing.assert_allclose(near, exact, rtol=1e-5)
     far = hc.rms(v, "C", V, output, weighting=weighting, w=2.5).magnitude
     assert np.all(np.isfinite(far)) and np.all(far > 0)
+
+
+def test_a_heavily_damped_car_is_not_a_false_inf():
+    """Dampers of 1e6 N s/m give an overdamped mode at ~0.003 Hz: the static gains H_i(0)
+    are solved for (the modal sum of r / lambda lost them to rounding, and the closed-steps
+    test then said inf). The travel's RMS is finite and equals a dense log-trapezoid of its
+    response PSD over 1e-7-1e4 Hz (400 001 points; the PSD decays at both ends) to 1e-9."""
+    v = JAG.replace(**{"front.damping": Q_(1e6, "N*s/m"), "rear.damping": Q_(1e6, "N*s/m")})
+    V = Q_(10.0, "m/s")
+    exact = hc.rms(v, "C", V, "travel_front").to("m").magnitude
+    f = np.geomspace(1e-7, 1e4, 400_001)
+    y = hc.response_psd(Q_(f, "Hz"), v, "C", V, "travel_front").to("m**2/Hz").magnitude * f
+    dense = np.sqrt(np.sum(0.5 * (y[1:] + y[:-1]) * np.diff(np.log(f))))
+    assert np.isfinite(exact) and exact == pytest.approx(dense, rel=1e-9)
+
+
+def test_grid_path_takes_vehicle_arrays_and_speed_arrays():
+    """w != 2 with an array-valued vehicle and several speeds: shape vehicle + V, each value
+    the scalar call's (the grid's batch had lost the speeds' axis: a raw shape mismatch)."""
+    damping = [800.0, 1000.0, 1200.0, 1400.0]
+    v = JAG.replace(**{"front.damping": Q_(damping, "N*s/m")})
+    V = Q_([10.0, 20.0, 30.0], "m/s")
+    for output, weighting in (("acceleration", None), ("pitch_acceleration", "We")):
+        got = hc.rms(v, "C", V, output, weighting=weighting, w=2.5).magnitude
+        assert got.shape == (4, 3)
+        for i, cd in enumerate(damping):
+            one = JAG.replace(**{"front.damping": Q_(cd, "N*s/m")})
+            want = hc.rms(one, "C", V, output, weighting=weighting, w=2.5).magnitude
+            np.testing.assert_allclose(got[i], want, rtol=1e-12)

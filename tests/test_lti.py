@@ -359,12 +359,14 @@ def test_dense_variance_equals_the_modal_sums_where_both_hold():
     np.testing.assert_allclose(got, want, rtol=1e-9)
 
 
-@pytest.mark.parametrize("gap", [0.0, 1e-9, 1e-6, 1e-4, 3e-3])
-def test_a_mode_on_a_weighting_pole_or_a_double_root(gap):
-    """A mode at (or next to) a pole of We, and a critically damped mode (a double root): the
-    modal sums alone lose ~1e-16 / gap^2 (at gap 1e-6 they were 1e-3 off, at 0 they gave 0);
-    the systems are sent to the dense route, and the variance equals the Routh table of the
-    polynomials (which needs no roots) to 1e-10 on both sides of the threshold."""
+@pytest.mark.parametrize(
+    ("gap", "rel"), [(0.0, 1e-10), (1e-9, 1e-10), (1e-6, 1e-10), (1e-3, 1e-8), (1e-2, 1e-10)]
+)
+def test_a_mode_on_a_weighting_pole(gap, rel):
+    """A mode at (or next to) a pole of We: the modal sums alone lose ~1e-16 / gap^2 (at gap
+    1e-6 they were 1e-3 off, at 0 they gave 0). Below _FILTER_SEPARATION (1e-4) the system is
+    sent to the dense route; the variance equals the Routh table of the polynomials (which
+    needs no roots) to 1e-10 there, and to the modal sums' own bound above it."""
     from ride import comfort
 
     wn, wd = comfort.weighting_polynomials("We")
@@ -377,9 +379,48 @@ def test_a_mode_on_a_weighting_pole_or_a_double_root(gap):
     # the velocity through c (sI - A)^-1 B = s / D gives K = 1 / D: W / D
     got = float(_lti.white_velocity_variance(A, B, c, d, [0.0], weight=kernel))
     want = float(_lti.h2_rational(wn, np.polymul([1.0, 2 * zeta * w0, w0**2], wd)))
-    assert got == pytest.approx(want, rel=1e-10)
-    zeta = 1.0 + gap  # critically damped at gap 0: one double root
+    assert got == pytest.approx(want, rel=rel)
+
+
+@pytest.mark.parametrize(("excess", "rel"), [(0.0, 1e-10), (1e-12, 1e-10), (1e-6, 1e-9)])
+def test_a_critically_damped_mode(excess, rel):
+    """A double root (damping ratio 1 + excess): its two roots are ~sqrt(2 excess) apart, below
+    _SEPARATION (1e-5) for the first two (the dense route, 1e-10 of the Routh table) and above
+    it for the last (the modal sums, ~3e-16 / 8e-6 lost)."""
+    zeta = 1.0 + excess
     A = np.array([[0.0, 1.0], [-36.0, -12.0 * zeta]])
-    got = float(_lti.white_velocity_variance(A, 36.0 * B, c, d, [0.0]))
+    B, c, d = np.array([[0.0], [36.0]]), np.array([0.0, 1.0]), np.array([0.0])
+    got = float(_lti.white_velocity_variance(A, B, c, d, [0.0]))
     want = float(_lti.h2_rational([36.0], [1.0, 12.0 * zeta, 36.0]))
-    assert got == pytest.approx(want, rel=1e-10)
+    assert got == pytest.approx(want, rel=rel)
+
+
+def test_unstable_systems_with_coinciding_modes_stay_nan():
+    """The dense route is for stable systems only: an unstable one with a double mode (or a
+    mode on a weighting pole) is NaN like any unstable one, never a variance."""
+    from ride import comfort
+
+    kernel = _lti.weight_kernel(*comfort.weighting_polynomials("Wk"))
+    A = np.kron(np.eye(2), np.array([[0.0, 1.0], [-100.0, 2.0]]))  # two equal unstable DOFs
+    B, c = np.array([[0.0], [100.0], [0.0], [100.0]]), np.array([-100.0, 2.0, -100.0, 2.0])
+    d = -c @ np.linalg.solve(A, B)
+    assert np.isnan(_lti.white_velocity_variance(A, B, c, d, [0.0]))
+    assert np.isnan(_lti.white_velocity_variance(A, B, c, d, [0.0], weight=kernel))
+    undamped = np.kron(np.eye(2), np.array([[0.0, 1.0], [-100.0, 0.0]]))
+    assert np.isnan(_lti.white_velocity_variance(undamped, B, c, d, [0.0]))
+
+
+def test_h2_weighted_broadcasts_num_and_den_of_different_batch_rank():
+    """A 1-D numerator with a batch of denominators (and the reverse) is broadcast like numpy
+    arrays, also where the cancellation guard sends some systems to the Routh table (the fast
+    ones): the same as each pair alone."""
+    from ride import comfort
+
+    kernel = _lti.weight_kernel(*comfort.weighting_polynomials("Wk"))
+    dens = np.stack([np.poly([-s, -2 * s + 3j * s, -2 * s - 3j * s]).real for s in (1, 3e3, 1e4)])
+    one = [float(_lti.h2_weighted([1.0, 0.5, 2.0], p, kernel)) for p in dens]
+    np.testing.assert_allclose(_lti.h2_weighted([1.0, 0.5, 2.0], dens, kernel), one, rtol=1e-12)
+    nums = np.array([[1.0, 0.5, 2.0], [0.0, 1.0, 0.0]])
+    both = _lti.h2_weighted(nums, dens[0], kernel)
+    want = [float(_lti.h2_weighted(x, dens[0], kernel)) for x in nums]
+    np.testing.assert_allclose(both, want, rtol=1e-12)

@@ -480,13 +480,15 @@ class WeightKernel:
         """``W(s)`` at complex ``s`` (any shape)."""
         return np.polyval(self.num, s) / np.polyval(self.den, s)
 
-    def state_space(self):
+    def state_space(self, *, per_s=False):
         """``(A, B, c, d)``: ``W`` realised from its poles and residues, for cascading: a real
         pole ``q`` as ``x' = q x + u``, ``y = rho x``; a pair ``sigma +- j omega`` as the block
         ``[[sigma, omega], [-omega, sigma]]``, input ``[1, 0]``, output ``2 [Re rho, Im rho]``
-        (well scaled, unlike the companion form of the product polynomial)."""
+        (well scaled, unlike the companion form of the product polynomial). ``per_s``:
+        ``W(s) / s`` instead (residues ``rho / q``; needs ``W(0) = 0``)."""
         blocks, cs = [], []
-        for q, rho in zip(self.poles, self.residues, strict=True):  # over the filter's poles
+        residues = self.residues / self.poles if per_s else self.residues
+        for q, rho in zip(self.poles, residues, strict=True):  # over the filter's poles
             if q.imag == 0.0:
                 blocks.append(np.array([[q.real]]))
                 cs.append([rho.real])
@@ -616,7 +618,7 @@ def h2_weighted(num, den, kernel, *, axis=-1):
         real = lambda v: np.ascontiguousarray(v.real)  # noqa: E731 (BLAS wants contiguous)
         imag = lambda v: np.ascontiguousarray(v.imag)  # noqa: E731
         Z = z.reshape(n, -1)
-        Dm = np.broadcast_to(den, (n + 1, *shape)).reshape(n + 1, -1)
+        Dm = _coefficients_first(den, shape).reshape(n + 1, -1)
         wr, wi = real(vz) @ Z, imag(vz) @ Z  # w_m N_Z(x_m): (points, batch)
         dr, di = real(vd) @ Dm, imag(vd) @ Dm  # D(x_m)
         # Re(w N_Z / D) = Re(w N_Z conj(D)) / |D|^2, in place
@@ -646,8 +648,15 @@ _CANCEL = 1e3
 def _h2_cascade(num, den, kernel, mask, shape):
     """:func:`h2_rational` of ``N Wn / D Wd`` for the systems where ``mask`` (coefficients
     first, descending)."""
-    pick = lambda x: np.broadcast_to(x, (x.shape[0], *shape))[:, mask]  # noqa: E731
+    pick = lambda x: _coefficients_first(x, shape)[:, mask]  # noqa: E731
     return h2_rational(_times(pick(num), kernel.num), _times(pick(den), kernel.den), axis=0)
+
+
+def _coefficients_first(x, shape):
+    """Coefficients ``x`` (k, *batch) broadcast to (k, *shape), the batch axes aligned on the
+    right (as numpy aligns them) after the leading coefficient axis."""
+    lead = (1,) * (len(shape) - (x.ndim - 1))
+    return np.broadcast_to(np.reshape(x, (x.shape[0], *lead, *x.shape[1:])), (x.shape[0], *shape))
 
 
 def _times(p, q):
@@ -761,11 +770,18 @@ def white_velocity_variances(A, B, outputs, delays, *, modal=None):
         bh = np.linalg.solve(V, Bf[s])
         # modes (or a mode and a filter pole) that nearly coincide: the modal sums lose
         # ~1e-16 / separation^2; those few systems are solved without the modes
-        close = _close_poles(lam)
+        close = _close_poles(lam) & _stable(lam)  # unstable ones stay NaN
+        try:  # A^-1 B; a singular A (a free mode, unstable: NaN below) keeps the modal sums
+            static = np.linalg.solve(Af[s], Bf[s])
+        except np.linalg.LinAlgError:
+            static = None
         for i, (c, d, e, w, g) in enumerate(flats):  # over the outputs
             r = np.einsum("...i,...ip->...p", c[s], V)[..., :, None] * (bh * g)
-            out = _white_variance(lam, r, d[s], tf[s], None if e is None else e[s], w)
-            near = close if w is None else close | _close_poles(lam, w.poles)
+            # H_i(0) = d_i - c A^-1 B_i by a solve: the modal sum of the r / lam loses it to
+            # rounding when a mode is very slow (a false inf for a heavily damped car)
+            H0 = None if static is None else d[s] - np.einsum("...a,...ai->...i", c[s], static) * g
+            out = _white_variance(lam, r, d[s], tf[s], None if e is None else e[s], w, H0)
+            near = close if w is None else close | (_close_poles(lam, w.poles) & _stable(lam))
             if np.any(near):
                 k = np.flatnonzero(near) + j
                 out[near] = _dense_variance(
@@ -775,14 +791,19 @@ def white_velocity_variances(A, B, outputs, delays, *, modal=None):
     return list(result.reshape(len(outs), *batch, *extra))
 
 
-#: Relative separation of two modes (or a mode and a filter pole) below which the modal sums
-#: give way to :func:`_dense_variance` (their rounding grows like 1e-16 / separation^2)
-_SEPARATION = 1e-3
+#: Relative separation of two modes below which the modal sums give way to
+#: :func:`_dense_variance`, and of a mode and a filter pole. The modal sums lose ~3e-16 /
+#: separation^2 (~1e-14 / separation^2 next to Wf's clustered poles); the dense route loses up
+#: to ~1e-6 on badly scaled systems (modes spread 1000:1, or a fast system through Wf), so it
+#: takes over only where it is the better of the two: both lose at most ~3e-6 at the thresholds
+_SEPARATION = 1e-5
+_FILTER_SEPARATION = 1e-4
 
 
 def _close_poles(lam, poles=None):
     """Systems (batch) with two modes closer than :data:`_SEPARATION` relative to their size (a
-    near-critical mode, a double root), or with ``poles``: a mode that close to one of them."""
+    near-critical mode, a double root), or with ``poles``: a mode within
+    :data:`_FILTER_SEPARATION` of one of them."""
     if poles is None:
         gap = np.abs(lam[..., :, None] - lam[..., None, :])
         # the diagonal (a mode and itself) always counts: more than n means a close pair
@@ -790,42 +811,69 @@ def _close_poles(lam, poles=None):
         near = count > lam.shape[-1]
     else:
         gap = np.abs(lam[..., :, None] - poles)
-        near = np.any(gap < _SEPARATION * np.abs(poles), axis=(-1, -2))
+        near = np.any(gap < _FILTER_SEPARATION * np.abs(poles), axis=(-1, -2))
     return near & np.all(np.isfinite(lam), axis=-1)
 
 
-def _dense_variance(A, B, c, d, tau, e, weight):
-    """:func:`white_velocity_variance` of the systems (k, n, n) without an eigen-decomposition,
-    for the few whose modes nearly coincide: the weighting cascaded as states
-    (:func:`cascade`), the cross-Gramians ``A X + X A^T + B_i B_j^T = 0`` by the Kronecker
-    solve, ``e^{A D}`` by :func:`expm`, and the step terms of the docstring with
-    ``int_D^inf g_i = -c_g A^-1 e^{A D} B_i`` (``c_g = c A^-1``)."""
-    if weight is not None:
-        Aw, Bw, cw, dw = weight.state_space()
-        A, B, c, d, e = cascade(A, B, c, d, Aw, Bw, cw, dw, e)
+def _gramians(A, B):
+    """The cross-Gramians ``A X_ij + X_ij A^T + B_i B_j^T = 0`` of the stable systems (k, n, n)
+    by the Kronecker solve (no eigen-decomposition): (k, n, n, m, m)."""
     k, n, m = A.shape[0], A.shape[-1], B.shape[-1]
     eye = np.eye(n)
     L = np.einsum("ab,kcd->kacbd", eye, A) + np.einsum("kac,bd->kabcd", A, eye)
     L = L.reshape(k, n * n, n * n)  # (A X + X A^T) in row-major vec(X)
     rhs = -np.einsum("kai,kbj->kabij", B, B).reshape(k, n * n, m * m)
-    X = np.linalg.solve(L, rhs).reshape(k, n, n, m, m)  # X[..., i, j]: inputs i, j
+    return np.linalg.solve(L, rhs).reshape(k, n, n, m, m)
+
+
+def _delayed_sum(c, A, X, tau):
+    """``sum_ij int h_i(t - tau_i) h_j(t - tau_j) dt`` with ``h_i = c e^{At} B_i`` from the
+    cross-Gramians ``X`` of :func:`_gramians`: ``c e^{A D} X_ij c^T`` for the pair with
+    ``D = tau_j - tau_i >= 0`` (else ``X_ji``), ``e^{A D}`` by :func:`expm`; the exponentials
+    are returned too, per ordered pair."""
+    k, n, m = X.shape[0], X.shape[1], X.shape[-1]
+    extra = tau.shape[1:-1]
+    one = (k, *(1,) * len(extra))
+    cx, Ax = np.reshape(c, (*one, n)), np.reshape(A, (*one, n, n))
+    Xx = np.reshape(X, (*one, n, n, m, m))
+    total, exps = 0.0, {}
+    for i in range(m):  # over the pairs of inputs, not the data
+        for j in range(m):
+            dt = tau[..., j] - tau[..., i]
+            exps[i, j] = E = expm(Ax * np.abs(dt)[..., None, None])
+            late = np.einsum("...a,...ab,...bc,...c->...", cx, E, Xx[..., i, j], cx)
+            early = np.einsum("...a,...ab,...bc,...c->...", cx, E, Xx[..., j, i], cx)
+            total = total + np.where(dt >= 0, late, early)
+    return total, exps
+
+
+def _dense_variance(A, B, c, d, tau, e, weight):
+    """:func:`white_velocity_variance` of the stable systems (k, n, n) without an
+    eigen-decomposition, for the few whose modes nearly coincide: cross-Gramians by the
+    Kronecker solve and ``e^{A D}`` by :func:`expm` (:func:`_gramians`, :func:`_delayed_sum`).
+    Weighted, the response to the road velocity is ``W(s)/s H(s)``: the model driven by the
+    white velocity as if it were the displacement, through ``W(s)/s`` (stable and strictly
+    proper, as ``W(0) = 0``; :meth:`WeightKernel.state_space` with ``per_s``), so no step and
+    no ``A^-1`` enter. Unweighted, the steps of the docstring with
+    ``int_D^inf g_i = -c_g A^-1 e^{A D} B_i`` (``c_g = c A^-1``)."""
+    if weight is not None:
+        Aw, Bw, cw, dw = weight.state_space(per_s=True)
+        A, B, c, _, _ = cascade(A, B, c, d, Aw, Bw, cw, dw, e)  # d, e: 0 (W/s strictly proper)
+        total, _ = _delayed_sum(c, A, _gramians(A, B), tau)
+        return np.maximum(total, 0.0)
+    k, n, m = A.shape[0], A.shape[-1], B.shape[-1]
+    eye = np.eye(n)
+    X = _gramians(A, B)  # X[..., i, j]: inputs i, j
     cg = np.linalg.solve(np.swapaxes(A, -1, -2), c[..., None])[..., 0]  # c A^-1
     H0 = d - np.einsum("ka,kai->ki", cg, B)
     extra = tau.shape[1:-1]
     cx = np.reshape(cg, (k, *(1,) * len(extra), n))
     Ax = np.reshape(A, (k, *(1,) * len(extra), n, n))
-    Xx = np.reshape(X, (k, *(1,) * len(extra), n, n, m, m))
-    total = 0.0
+    total, exps = _delayed_sum(cg, A, X, tau)
     tails = {}
-    for i in range(m):  # over the pairs of inputs, not the data
+    for i in range(m):  # int_{max(0, tau_j - tau_i)}^inf g_i, for the step of input j
         for j in range(m):
-            dt = tau[..., j] - tau[..., i]
-            E = expm(Ax * np.abs(dt)[..., None, None])
-            late = np.einsum("...a,...ab,...bc,...c->...", cx, E, Xx[..., i, j], cx)
-            early = np.einsum("...a,...ab,...bc,...c->...", cx, E, Xx[..., j, i], cx)
-            total = total + np.where(dt >= 0, late, early)
-            # int_{max(0, tau_j - tau_i)}^inf g_i, for the step of input j
-            Ed = np.where((dt >= 0)[..., None, None], E, eye)
+            Ed = np.where((tau[..., j] >= tau[..., i])[..., None, None], exps[i, j], eye)
             Bi = np.reshape(B[..., i], (k, *(1,) * len(extra), n, 1))
             Ab = np.linalg.solve(Ax, Ed @ Bi)[..., 0]  # A^-1 e^{A D} B_i
             tails[i, j] = -np.einsum("...a,...a->...", cx, Ab)
@@ -845,14 +893,19 @@ def _dense_variance(A, B, c, d, tau, e, weight):
     return np.maximum(total, 0.0)
 
 
-def _white_variance(lam, r, d, tau, e, weight):
+def _white_variance(lam, r, d, tau, e, weight, H0=None):
     """:func:`white_velocity_variance` of one output from the poles ``lam`` (..., n) and
-    residues ``r`` (..., n, m) of ``c (sI - A)^-1 B``; ``tau`` (..., [extra], m)."""
-    a = r / lam[..., :, None]  # modal coefficients of g_i: (..., n, m)
-    H0 = d - np.sum(a, axis=-2).real  # H_i(0) = d_i - c A^-1 B_i
+    residues ``r`` (..., n, m) of ``c (sI - A)^-1 B``; ``tau`` (..., [extra], m); ``H0`` the
+    static gains ``H_i(0)`` when the caller solved for them (more accurate than the modal sum
+    when a mode is very slow)."""
+    with np.errstate(divide="ignore", invalid="ignore"):  # a free mode (0): NaN below
+        a = r / lam[..., :, None]  # modal coefficients of g_i: (..., n, m)
+    if H0 is None:
+        H0 = d - np.sum(a, axis=-2).real  # H_i(0) = d_i - c A^-1 B_i
     with np.errstate(divide="ignore", invalid="ignore"):  # undamped modes: NaN below
         P = -1.0 / (lam[..., :, None] + np.conj(lam[..., None, :]))  # (..., n, n)
-    Q = P @ np.conj(a)  # (..., n, m): sum_q P_pq conj(a_qj)
+    with np.errstate(invalid="ignore"):
+        Q = P @ np.conj(a)  # (..., n, m): sum_q P_pq conj(a_qj)
     stable_modes = _stable(lam)
     if weight is not None:  # the filter's poles join the modes (see above)
         if weight.num[-1] != 0.0:

@@ -29,18 +29,22 @@ high-pass:
 ``sigma^2 = V_S - 1/2 int W X df - 1/2 int (1 - gamma - W) X df``
 
 ``V_S`` (both tracks alike) and ``int W X = V_S,W - V_D,W`` are exact (modal cross-Gramians with
-the input delays, :func:`ride._lti.white_velocity_variance`, on the model with the
-Butterworth filter cascaded; ``V_D`` drives the right wheels with the opposite sign). Only
+the input delays, :func:`ride._lti.white_velocity_variance`; ``V_D`` drives the right wheels
+with the opposite sign): with an ISO 2631-1 weighting, the weighting and the Butterworth
+filter enter the modal sums of the 14-state model by their poles and residues; without one,
+the Butterworth filter (proper, not strictly proper: no pole-residue form) is cascaded as
+states. Only
 ``(1 - gamma - W) X`` is integrated numerically: it vanishes at long waves like
 ``a^2 ln(1/a)`` (``a = 2 pi n d``) and at short waves faster than ``(f_c / f)^8`` and
 ``e^{-a}``, so a bounded grid ``a`` in ``[1e-9, 40]`` suffices: Gauss-Legendre panels (8 nodes)
 uniform in ``ln n + 4 l n`` (0.05 in ``ln n``, four panels per wheelbase-interference period),
 common to all vehicles and speeds, evaluated in chunks. With ``gamma = 1`` the method returns
 the half car to rounding; its grid error, checked against an exactly solvable coherence and
-against adaptive quadrature, is below 1e-9 of the variance (tests/test_full_car.py).
-A constant coherence needs no grid (``(1 + c)/2 V_S + (1 - c)/2 V_D``). An ISO 2631-1
-weighting is cascaded on each mirror part's own state space for the exact parts and multiplies
-the grid's integrand as ``|W|^2``.
+against adaptive quadrature, is below 1e-9 of the variance (tests/test_full_car.py) for modes
+damped by 2 % or more (the panels resolve peaks that wide; an independent review measured
+1e-3 at 1 % and a large error at 0.005 %). A constant coherence needs no grid
+(``(1 + c)/2 V_S + (1 - c)/2 V_D``). An ISO 2631-1 weighting multiplies the grid's integrand as
+``|W|^2``.
 
 Conventions: roll ``phi`` positive right side down (ISO 8855's sense, x forward, y left, z up);
 a body point at ``(x, y)`` (x forward of the c.g., y left of the centre line) moves
@@ -547,9 +551,10 @@ def _kernel(weighting, fc=None):
 def _exact_parts(mo, out, tau, weighting, fc, modal):
     """``int h^2`` of the in-phase part (both tracks alike) through the weighting, and of the
     in-phase and the opposite-phase parts through the weighting and the Butterworth high-pass
-    at ``fc``: one decomposition of the model for the three (the filters by their poles and
-    residues, :func:`ride._lti.white_velocity_variances`). A weighting whose poles meet the
-    Butterworth's (not distinct) falls back to the filters cascaded as states."""
+    at ``fc``: with a weighting, one decomposition of the model for the three (the filters by
+    their poles and residues, :func:`ride._lti.white_velocity_variances`). Without one (the
+    Butterworth alone is proper, not strictly proper: no pole-residue form), or with a
+    weighting whose poles meet the Butterworth's, the filters are cascaded as states."""
     A, B = mo.state_space()
     sym, anti = (_output_map(mo, part) for part in _parts(out))
     try:
@@ -676,10 +681,10 @@ def rms(
 
     Exact for a constant coherence; for the isotropic one the method of the module docstring
     (exact parts plus a bounded grid for the part that the coherence weights; grid error below
-    1e-9 of the variance). ``inf`` for outputs that follow the road's long waves (heave, pitch).
-    ``weighting``: an ISO 2631-1 weighting (``"Wk"``, ``"We"``, ...) of an acceleration output:
-    cascaded as state space on each mirror part for the exact parts
-    (:func:`ride.comfort.weighting_state_space`), ``|W(j 2 pi f)|^2`` on the grid.
+    1e-9 of the variance for modes damped by 2 % or more, larger for lighter damping). ``inf``
+    for outputs that follow the road's long waves (heave, pitch). ``weighting``: an ISO 2631-1
+    weighting (``"Wk"``, ``"We"``, ...) of an acceleration output: by its poles and residues in
+    the exact parts, ``|W(j 2 pi f)|^2`` on the grid.
     Shape vehicle.shape + V.shape.
 
     >>> import ride

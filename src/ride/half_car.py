@@ -312,7 +312,8 @@ def _grid_variance(model, out, v, road_class, value, w, weighting):
     weights[1:-1:2], weights[2:-1:2] = 4.0, 2.0
     weights *= h / 3.0
     delays = model.delays(v)
-    batch = np.broadcast_shapes(A.shape[:-2], delays.shape[:-1])
+    # the vehicles' axes, then the speeds' (as model.delays(v) has them)
+    batch = np.broadcast_shapes((*A.shape[:-2], *(1,) * np.ndim(v)), delays.shape[:-1])
     per = max(1, int(np.prod(batch, dtype=np.int64)) * A.shape[-1] * B.shape[-1])
     step = max(16, _CHUNK // per)
     total = np.zeros(batch)
