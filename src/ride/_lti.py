@@ -690,7 +690,8 @@ def white_velocity_variance(A, B, c, d, delays, e=None, *, weight=None):
     With ``weight`` (a :class:`WeightKernel`, e.g. an ISO 2631-1 weighting, ``W(0) = 0``) the
     output is filtered by ``W`` first, without cascading its states: with
     ``K_i(s) = G_i(s) + H_i(0)/s + e_i`` (the response to the road velocity),
-    ``int (W k_i)(t) (W k_j)(t + D) dt`` (``D = tau_j - tau_i >= 0``) is the sum of the residues
+    ``int (W k_i)(t + D) (W k_j)(t) dt`` (``D = tau_j - tau_i >= 0``: input ``j`` arrives ``D``
+    later) is the sum of the residues
     of ``W(s) K_i(s) W(-s) K_j(-s) e^{sD}`` in the left half-plane: at the modes ``lambda_p``,
     ``a_pi W(lambda_p) W(-lambda_p) K_j(-lambda_p) e^{lambda_p D}``, and at the filter's poles
     ``q_m``, ``rho_m K_i(q_m) W(-q_m) K_j(-q_m) e^{q_m D}`` (``W(0) = 0`` removes the pole of
