@@ -621,3 +621,26 @@ def test_grid_path_takes_vehicle_arrays_and_speed_arrays():
             one = JAG.replace(**{"front.damping": Q_(cd, "N*s/m")})
             want = hc.rms(one, "C", V, output, weighting=weighting, w=2.5).magnitude
             np.testing.assert_allclose(got[i], want, rtol=1e-12)
+
+
+@pytest.mark.parametrize("w", [2.0, 2.5])
+def test_body_points_are_crossed_with_the_speeds(w):
+    """An array of body points x and an array of speeds give shape x + V, each value the
+    scalar call's (they were paired when of equal length, a raw shape error otherwise), for
+    rms on both paths and for seat comfort; points that do not broadcast with an array-valued
+    vehicle are a ShapeError naming x."""
+    xs, Vs = [0.0, 0.5, 1.0], [10.0, 25.0]
+    got = hc.rms(JAG, "C", Q_(Vs, "m/s"), "acceleration", x=Q_(xs, "m"), w=w).magnitude
+    assert got.shape == (3, 2)
+    for i, x in enumerate(xs):
+        for j, V in enumerate(Vs):
+            one = hc.rms(JAG, "C", Q_(V, "m/s"), "acceleration", x=Q_(x, "m"), w=w).magnitude
+            assert got[i, j] == pytest.approx(float(one), rel=1e-12)
+    if w == 2.0:
+        s = comfort.seat_comfort(JAG, "C", Q_(Vs, "m/s"), x=Q_(xs, "m"))
+        assert s.total.shape == (3, 2)
+        one = comfort.seat_comfort(JAG, "C", Q_(Vs[1], "m/s"), x=Q_(xs[2], "m"))
+        assert s.total[2, 1].magnitude == pytest.approx(one.total.magnitude, rel=1e-12)
+    cars = JAG.replace(**{"front.damping": Q_([800.0, 1000.0, 1200.0, 1400.0], "N*s/m")})
+    with pytest.raises(ride.errors.ShapeError, match="argument 'x'"):
+        hc.rms(cars, "C", Q_(Vs, "m/s"), "acceleration", x=Q_(xs, "m"), w=w)

@@ -1010,7 +1010,8 @@ def freqresp(A, B, c, d, s, e=None, delays=None, *, combine=True):
     """
     A = np.asarray(A, dtype=float)
     lam, r = residues(A, B, c)  # (..., n), (..., n, m)
-    batch, (n, m) = lam.shape[:-1], r.shape[-2:]
+    batch, (n, m) = r.shape[:-2], r.shape[-2:]  # c's batch may be larger than A's
+    lam = np.broadcast_to(lam, (*batch, n))
     tau = None if delays is None else np.asarray(delays, dtype=float)
     extra = () if tau is None else tau.shape[len(batch) : -1] if tau.ndim > len(batch) else ()
     one = (1,) * len(extra)
