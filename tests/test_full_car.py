@@ -726,3 +726,23 @@ def test_filters_by_poles_and_residues_equal_the_cascaded_filters(monkeypatch, w
     for o in outputs:
         cascaded = fc.rms(cars, "C", V, o, weighting=weighting).magnitude
         np.testing.assert_allclose(cascaded, kernel[o], rtol=1e-9, err_msg=o)
+
+
+def test_body_points_are_crossed_with_the_speeds():
+    """Arrays of x (or y) and of speeds give shape points + V, each value the scalar call's
+    (they were paired when of equal length, a raw shape error otherwise), for the isotropic,
+    a constant and a weighted case; points that do not broadcast with an array-valued vehicle
+    are a ShapeError naming the argument."""
+    car = jaguar()
+    xs, Vs = [0.0, 0.5, 1.0], [10.0, 25.0]
+    for kw in ({}, {"coherence": 0.5}, {"weighting": "Wk"}):
+        got = fc.rms(car, "C", Q_(Vs, "m/s"), "acceleration", x=Q_(xs, "m"), **kw).magnitude
+        assert got.shape == (3, 2)
+        one = fc.rms(car, "C", Q_(Vs[1], "m/s"), "acceleration", x=Q_(xs[2], "m"), **kw)
+        assert got[2, 1] == pytest.approx(float(one.magnitude), rel=1e-12)
+    got = fc.rms(car, "C", Q_(Vs, "m/s"), "acceleration", y=Q_([0.0, 0.5, -0.5], "m"))
+    assert got.shape == (3, 2)
+    cars = car.replace(**{"front.damping": car.front.damping * np.array([0.8, 1.0, 1.2, 1.4])})
+    for kw in ({"x": Q_(xs, "m")}, {"y": Q_([0.0, 0.5, -0.5], "m")}):
+        with pytest.raises(ride.errors.ShapeError, match=f"argument '{next(iter(kw))}'"):
+            fc.rms(cars, "C", Q_(Vs, "m/s"), "acceleration", **kw)

@@ -599,7 +599,7 @@ def _isotropic_variance(mo, out, v, level, weighting=None, gamma=None, modal=Non
     multiplies by ``|W(j 2 pi f)|^2``."""
     A = mo.state_space()[0]
     modal = _lti.eig(A) if modal is None else modal
-    tau = mo.delays(v)
+    tau = mo.delays(v, *(_output_map(mo, part)[0] for part in _parts(out)))
     dm = _mean_track(mo)
     l = mo.geometry["wheelbase"]
     n_lo = _A_LO / (_TWO_PI * np.max(dm))
@@ -613,7 +613,8 @@ def _isotropic_variance(mo, out, v, level, weighting=None, gamma=None, modal=Non
     lam, r = _lti.residues(A, B, c, modal=modal)
     n_modes = _BELOW_MODES * np.min(np.abs(lam)) / _TWO_PI / np.max(v)
     nodes, weights = _grid(n_lo, n_hi, float(np.max(l)), max(n_modes, 2.0 * n_lo))
-    batch, nv = lam.shape[:-1], v.ndim
+    batch, nv = r.shape[:-2], v.ndim  # the outputs' batch (body points) may exceed the model's
+    lam = np.broadcast_to(lam, (*batch, lam.shape[-1]))
     lam_x = np.reshape(lam, (*batch, *(1,) * nv, 1, lam.shape[-1]))
     r_x = np.reshape(r, (*batch, *(1,) * nv, *r.shape[-2:]))
     d_x = np.reshape(np.broadcast_to(d, (*batch, 4)), (*batch, *(1,) * nv, 1, 4))
@@ -657,7 +658,8 @@ def _variance(mo, out, v, level, kind, c, weighting=None, name=""):
         sym, anti = (_output_map(mo, part) for part in _parts(out))
         kw = _kernel(weighting)
         outs = [(*sym, kw, _SIGNS_S), (*anti, kw, _SIGNS_D)]
-        var_s, var_d = _lti.white_velocity_variances(A, B, outs, mo.delays(v), modal=modal)
+        tau = mo.delays(v, sym[0], anti[0])
+        var_s, var_d = _lti.white_velocity_variances(A, B, outs, tau, modal=modal)
         var = 0.5 * level * var_s
         if c < 1.0:
             var = 0.5 * (1.0 + c) * var + 0.5 * (1.0 - c) * 0.5 * level * var_d
@@ -685,7 +687,8 @@ def rms(
     for outputs that follow the road's long waves (heave, pitch). ``weighting``: an ISO 2631-1
     weighting (``"Wk"``, ``"We"``, ...) of an acceleration output: by its poles and residues in
     the exact parts, ``|W(j 2 pi f)|^2`` on the grid.
-    Shape vehicle.shape + V.shape.
+    Shape vehicle.shape broadcast with x's and y's, then V.shape (points are crossed with the
+    speeds, never paired with them).
 
     >>> import ride
     >>> car = ride.examples.load("jaguar-xk150s")

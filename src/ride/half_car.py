@@ -100,13 +100,6 @@ def _position(vehicle, x, name="x"):
     if check is not None:
         check(Q_(xs, "m"), name=name)
     reach = models.MAX_SEAT_OFFSET * np.asarray(vehicle.wheelbase.magnitude)
-    try:
-        np.broadcast_shapes(xs.shape, vehicle.shape)
-    except ValueError:
-        raise ShapeError(
-            f"argument '{name}': body points of shape {xs.shape} do not broadcast with the "
-            f"vehicle's shape {vehicle.shape}; give one point, or one per vehicle"
-        ) from None
     if not np.all(np.abs(xs) <= reach):
         raise ParameterError(
             f"argument '{name}': {float(np.max(np.abs(xs))):.4g} m from the c.g. is off the body "
@@ -269,16 +262,6 @@ def _road_temporal(fs, v, road_class, value, w):
 
 
 # --- RMS -----------------------------------------------------------------------------------------
-def _delays(model, cs, v):
-    """The wheels' delays ``l / V`` for outputs ``cs`` whose batch may be larger than the
-    model's (an array of body points ``x``): shape output batch + V.shape + (m,), so the speeds
-    are never paired with the points."""
-    batch = np.broadcast_shapes(model.shape, *(np.shape(c)[:-1] for c in cs))  # _position
-    tau = model.delays(v)
-    tau = np.reshape(tau, (*(1,) * (len(batch) - len(model.shape)), *tau.shape))
-    return np.broadcast_to(tau, (*batch, *np.shape(v), tau.shape[-1]))
-
-
 def _weight_gain(weighting):
     """``f -> |W(j 2 pi f)|^2`` of an ISO 2631-1 weighting (1 for none)."""
     if weighting is None:
@@ -307,7 +290,7 @@ def _white_variance(model, out, v, level, weighting):
         from . import comfort
 
         weight = comfort._weight_kernel(comfort._params(weighting))
-    energy = _lti.white_velocity_variance(A, B, c, d, _delays(model, [c], v), e, weight=weight)
+    energy = _lti.white_velocity_variance(A, B, c, d, model.delays(v, c), e, weight=weight)
     return 0.5 * level * energy
 
 
@@ -328,7 +311,7 @@ def _grid_variance(model, out, v, road_class, value, w, weighting):
     weights = np.ones(count)
     weights[1:-1:2], weights[2:-1:2] = 4.0, 2.0
     weights *= h / 3.0
-    delays = _delays(model, [c], v)
+    delays = model.delays(v, c)
     # the vehicles' (and body points') axes, then the speeds' (as the delays have them)
     batch = np.broadcast_shapes((*A.shape[:-2], *(1,) * np.ndim(v)), delays.shape[:-1])
     per = max(1, int(np.prod(batch, dtype=np.int64)) * A.shape[-1] * B.shape[-1])
@@ -461,7 +444,7 @@ def _seat_terms(vehicle, road_class, V, xs, *, seat=None, value="mean"):
     for name, w in (("acceleration", "Wk"), ("pitch_acceleration", "We")):
         c, d, e = model.output_map(_output(model, name, xs))
         outs.append((c, d, e, comfort._weight_kernel(comfort._params(w))))
-    var = _lti.white_velocity_variances(A, B, outs, _delays(model, [o[0] for o in outs], v))
+    var = _lti.white_velocity_variances(A, B, outs, model.delays(v, *(o[0] for o in outs)))
     var = [0.5 * level * x for x in var]
     if any(np.any(np.isnan(x)) for x in var):
         raise _undamped(vehicle.name)

@@ -30,7 +30,7 @@ import dataclasses
 import numpy as np
 
 from . import _lti
-from .errors import ParameterError
+from .errors import ParameterError, ShapeError
 from .vehicle import QuarterCar, Vehicle, quarter_car_si
 
 __all__ = [
@@ -124,11 +124,19 @@ class Model:
             self.M, self.C, self.K, self.F0, self.F1, output.Sq, output.Sv, output.Sa, output.Su
         )
 
-    def delays(self, V):
-        """Input delays ``lag / V`` (s), shape batch + V.shape + (m,)."""
+    def delays(self, V, *outputs):
+        """Input delays ``lag / V`` (s), shape batch + V.shape + (m,). With ``outputs`` (their
+        ``c`` rows, whose batch may be larger than the model's, e.g. an array of body points),
+        the batch is theirs broadcast with the model's, so the speeds are crossed with the
+        points, never paired with them."""
         V = np.asarray(V, dtype=float)
         lag = self.lag.reshape(*self.lag.shape[:-1], *(1,) * V.ndim, self.lag.shape[-1])
-        return lag / V[..., None]
+        tau = lag / V[..., None]
+        if not outputs:
+            return tau
+        batch = np.broadcast_shapes(self.shape, *(np.shape(c)[:-1] for c in outputs))
+        tau = np.reshape(tau, (*(1,) * (len(batch) - len(self.shape)), *tau.shape))
+        return np.broadcast_to(tau, (*batch, *V.shape, tau.shape[-1]))
 
 
 # --- assembly ------------------------------------------------------------------------------------
@@ -243,12 +251,25 @@ def quarter_car_of(car: QuarterCar) -> Model:
 
 
 # --- half car ------------------------------------------------------------------------------------
+def _broadcasts(name, points, shape):
+    """A ShapeError naming the argument when the body points do not broadcast with the
+    vehicle's (batch) shape."""
+    try:
+        np.broadcast_shapes(shape, np.shape(points))
+    except ValueError:
+        raise ShapeError(
+            f"argument '{name}': body points of shape {np.shape(points)} do not broadcast with "
+            f"the vehicle's shape {shape}; give one point, or one per vehicle"
+        ) from None
+
+
 def _body_point(mo, x):
     """``(heave, pitch)`` coefficients of the vertical displacement at ``x`` forward of the
     c.g. (``z + x theta``), checked against the body."""
     x = np.asarray(x, dtype=float)
     if not np.all(np.isfinite(x)):
         raise ParameterError(f"argument 'x': got {x}; expected a finite position")
+    _broadcasts("x", x, mo.shape)
     l = mo.geometry["wheelbase"]
     if np.any(np.abs(x) > MAX_SEAT_OFFSET * l):
         raise ParameterError(
@@ -466,6 +487,7 @@ def _fc_point(mo, x, y, name="x"):
     y = np.asarray(y, dtype=float)
     if not np.all(np.isfinite(y)):
         raise ParameterError(f"argument 'y': got {y}; expected a finite lateral position")
+    _broadcasts("y", y, a.shape[:-1])
     half = np.maximum(mo.geometry["track_front"], mo.geometry["track_rear"]) / 2.0
     if np.any(np.abs(y) > half + 0.5):
         raise ParameterError(
