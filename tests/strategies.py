@@ -165,6 +165,20 @@ def element(car, i):
     )
 
 
+def random_quarter_cars(n, seed):
+    """n damped quarter cars (array-valued fields, numpy-seeded) over the ranges above: for
+    tests of the quarter-car paths against independent ones over many cars."""
+    rng = np.random.default_rng(seed)
+    return ride.QuarterCar(
+        ms=Q_(rng.uniform(100, 1000, n), "kg"),
+        mus=Q_(rng.uniform(10, 150, n), "kg"),
+        ks=Q_(rng.uniform(5e3, 1.5e5, n), "N/m"),
+        kt=Q_(rng.uniform(5e4, 1e6, n), "N/m"),
+        cs=Q_(rng.uniform(100, 1e4, n), "N*s/m"),
+        ct=Q_(rng.uniform(0, 500, n), "N*s/m"),
+    )
+
+
 def random_vehicles(n, seed=0):
     """n damped vehicles (array-valued fields, numpy-seeded, not hypothesis) over the ranges
     above, with ordinary dampers: for tests against independent solvers over many vehicles."""

@@ -18,7 +18,7 @@ from ride import Q_, _lti, bounce_pitch, comfort, models, response
 from ride import half_car as hc
 from ride import transmissibility as tr
 from ride.errors import ParameterError
-from strategies import random_vehicles
+from strategies import random_quarter_cars, random_vehicles
 
 N_RANDOM = 1000
 JAG = ride.examples.load("jaguar-xk150s")
@@ -543,16 +543,7 @@ def test_figure_data_show_the_wheelbase_notches_and_comfort_rising_with_roughnes
 
 
 def test_quarter_car_weighted_polynomial_route_matches_the_state_space_cascade():
-    rng = np.random.default_rng(8)
-    n = 400
-    car = ride.QuarterCar(
-        ms=Q_(rng.uniform(100, 1000, n), "kg"),
-        mus=Q_(rng.uniform(10, 150, n), "kg"),
-        ks=Q_(rng.uniform(5e3, 1.5e5, n), "N/m"),
-        kt=Q_(rng.uniform(5e4, 1e6, n), "N/m"),
-        cs=Q_(rng.uniform(100, 1e4, n), "N*s/m"),
-        ct=Q_(rng.uniform(0, 500, n), "N*s/m"),
-    )
+    car = random_quarter_cars(400, seed=8)
     V = Q_([8.0, 30.0], "m/s")
     model = models.quarter_car_of(car)
     level = response.road_velocity_level("C", V).magnitude

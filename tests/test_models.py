@@ -15,7 +15,7 @@ from ride import Q_, models, response
 from ride import transmissibility as tr
 from ride.errors import ParameterError
 from ride.response import road_velocity_level
-from strategies import random_vehicles
+from strategies import random_quarter_cars, random_vehicles
 
 N_RANDOM = 1000
 
@@ -125,16 +125,7 @@ def test_half_car_modes_match_scipy_eig():
 
 
 def test_quarter_car_model_equals_the_closed_forms():
-    rng = np.random.default_rng(3)
-    n = 200
-    car = ride.QuarterCar(
-        ms=Q_(rng.uniform(100, 1000, n), "kg"),
-        mus=Q_(rng.uniform(10, 150, n), "kg"),
-        ks=Q_(rng.uniform(5e3, 1.5e5, n), "N/m"),
-        kt=Q_(rng.uniform(5e4, 1e6, n), "N/m"),
-        cs=Q_(rng.uniform(100, 1e4, n), "N*s/m"),
-        ct=Q_(rng.uniform(0, 500, n), "N*s/m"),
-    )
+    car = random_quarter_cars(200, seed=3)
     model = models.quarter_car_of(car)
     f = np.geomspace(0.1, 50, 30)
     for name, fn in [
@@ -154,7 +145,7 @@ def test_quarter_car_model_equals_the_closed_forms():
         got = np.sqrt(models.white_road_variance(model, name, V, level))
         want = fn(car, "C", Q_(V, "m/s")).magnitude
         np.testing.assert_allclose(got, want, rtol=1e-9)
-    zero_ct = car.replace(ct=Q_(np.zeros(n), "N*s/m"))
+    zero_ct = car.replace(ct=Q_(np.zeros(200), "N*s/m"))
     got = np.sqrt(models.white_road_variance(models.quarter_car_of(zero_ct), "tire_load", V, level))
     want = response.dynamic_tire_load_rms(zero_ct, "C", Q_(V, "m/s")).magnitude
     np.testing.assert_allclose(got, want, rtol=1e-9)

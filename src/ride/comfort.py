@@ -632,20 +632,33 @@ def _quarter_weighted_exact(car, road_class, v, weighting, value):
     if weighting is None:
         energy = _lti.h2_rational(num, den, axis=0)
     else:
-        energy = _lti.h2_weighted(num, den, _weight_kernel(_params(weighting)), axis=0)
+        energy = _lti.h2_weighted(num, den, _weight_kernel(weighting), axis=0)
     level = road_velocity_level(road_class, Q_(v, "m/s"), value=value).magnitude
     energy = np.reshape(energy, (*energy.shape, *(1,) * np.ndim(level)))
     return Q_(np.sqrt(0.5 * level * energy), "m/s**2")
 
 
-@functools.cache
-def _weight_kernel(par: WeightingParameters):
+def _weight_kernel(weighting):
     """The weighting's poles and residues (:class:`ride._lti.WeightKernel`, once per
     weighting) for :func:`ride._lti.h2_weighted` and
-    :func:`ride._lti.white_velocity_variance`."""
+    :func:`ride._lti.white_velocity_variance`; ``None`` for no weighting."""
+    return None if weighting is None else _kernel_of(_params(weighting))
+
+
+@functools.cache
+def _kernel_of(par: WeightingParameters):
     from . import _lti
 
     return _lti.weight_kernel(*weighting_polynomials(par.name))
+
+
+def _weight_gain(weighting):
+    """``f -> |W(j 2 pi f)|^2`` (f in Hz, floats) of an ISO 2631-1 weighting, from the Table
+    A.1 sections (:func:`iso2631_transfer`); 1 for no weighting."""
+    if weighting is None:
+        return lambda f: 1.0
+    par = _params(weighting)
+    return lambda f: np.abs(_transfer(f, par)) ** 2
 
 
 def _quarter_weighted_grid(car, road_class, v, weighting, value):

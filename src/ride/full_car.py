@@ -451,13 +451,23 @@ def response_psd(
 
 
 # --- rms -----------------------------------------------------------------------------------------
+def _butterworth_sections(fc):
+    """A 4th-order Butterworth high-pass at ``fc`` [Hz] as two sections ``(num, den)``:
+    ``s^2 / (s^2 + 2 zeta wc s + wc^2)`` with ``zeta = sin(pi/8), cos(pi/8)``, so
+    ``|W|^2 = 1 / (1 + (fc/f)^8)``."""
+    wc = _TWO_PI * fc
+    return [
+        ([1.0, 0.0, 0.0], [1.0, 2.0 * z * wc, wc * wc])
+        for z in (math.sin(math.pi / 8), math.cos(math.pi / 8))
+    ]
+
+
 def _butterworth_hp(fc):
-    """A 4th-order Butterworth high-pass at ``fc`` [Hz]: two sections ``s^2 / (s^2 + 2 zeta wc s
-    + wc^2)`` with ``zeta = sin(pi/8), cos(pi/8)``, so ``|W|^2 = 1 / (1 + (fc/f)^8)``."""
+    """:func:`_butterworth_sections` as state space, to be cascaded."""
     wc = _TWO_PI * fc
     out = []
-    for z in (math.sin(math.pi / 8), math.cos(math.pi / 8)):
-        Aw, Bw, cw, dw = _lti.tf2ss([1.0, 0.0, 0.0], [1.0, 2.0 * z * wc, wc * wc])
+    for num, den in _butterworth_sections(fc):
+        Aw, Bw, cw, dw = _lti.tf2ss(num, den)
         # the same filter with its state scaled by wc^2: the canonical form's output row is
         # ~wc^2 and cancels in H(0) = 0; scaled, the modal sums keep 1e-13 of it, not 1e-9
         out.append((Aw, Bw * wc * wc, cw / (wc * wc), dw))
@@ -540,11 +550,10 @@ def _kernel(weighting, fc=None):
     from . import comfort
 
     if fc is None:
-        return None if weighting is None else comfort._weight_kernel(comfort._params(weighting))
+        return comfort._weight_kernel(weighting)
     num, den = comfort.weighting_polynomials(weighting) if weighting else (np.ones(1), np.ones(1))
-    wc = _TWO_PI * fc
-    for z in (math.sin(math.pi / 8), math.cos(math.pi / 8)):  # the two sections
-        num, den = np.polymul(num, [1.0, 0.0, 0.0]), np.polymul(den, [1.0, 2 * z * wc, wc * wc])
+    for n, d in _butterworth_sections(fc):  # the two sections
+        num, den = np.polymul(num, n), np.polymul(den, d)
     return _lti.weight_kernel(num, den)
 
 
@@ -609,7 +618,9 @@ def _isotropic_variance(mo, out, v, level, weighting=None, gamma=None, modal=Non
     wx = wx_s - wx_a
     # the modal form once per vehicle (as _lti.freqresp): H_i(s) = sum_p r_pi / (s - lam_p) + d_i
     A, B, c, d, _ = _realise(mo, out, None)
-    weight = None if weighting is None else _weighting_ss(weighting)
+    from . import comfort
+
+    gain = comfort._weight_gain(weighting)
     lam, r = _lti.residues(A, B, c, modal=modal)
     n_modes = _BELOW_MODES * np.min(np.abs(lam)) / _TWO_PI / np.max(v)
     nodes, weights = _grid(n_lo, n_hi, float(np.max(l)), max(n_modes, 2.0 * n_lo))
@@ -636,8 +647,7 @@ def _isotropic_variance(mo, out, v, level, weighting=None, gamma=None, modal=Non
         gam = np.reshape(table[which], (*np.shape(dm), *(1,) * nv, n.size))
         W = 1.0 / (1.0 + (fc / f) ** 8)
         X = 4.0 * (HL * np.conj(HR)).real / (_TWO_PI * f) ** 2  # |H_S|^2 - |H_D|^2, velocity
-        if weight is not None:
-            X = X * np.abs(_lti.freqresp(*weight, s)) ** 2
+        X = X * gain(f)
         total = total + np.sum((1.0 - gam - W) * X * (v[..., None] * weights[j : j + step]), -1)
     # variances per unit velocity level: (level / 2) int h^2 and level int |H/(2 pi f)|^2 df
     return np.where(

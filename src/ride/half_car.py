@@ -262,16 +262,6 @@ def _road_temporal(fs, v, road_class, value, w):
 
 
 # --- RMS -----------------------------------------------------------------------------------------
-def _weight_gain(weighting):
-    """``f -> |W(j 2 pi f)|^2`` of an ISO 2631-1 weighting (1 for none)."""
-    if weighting is None:
-        return lambda f: 1.0
-    from . import comfort
-
-    kernel = comfort._weight_kernel(comfort._params(weighting))
-    return lambda f: np.abs(kernel(1j * _TWO_PI * np.asarray(f))) ** 2
-
-
 def _undamped(name):
     return ParameterError(
         f"argument 'vehicle': {name or 'the vehicle'} has an undamped mode (no suspension or "
@@ -284,12 +274,10 @@ def _white_variance(model, out, v, level, weighting):
     """Exact variance on a w = 2 road of velocity level ``level`` (shape V.shape); a weighting
     enters through its poles and residues (:func:`ride._lti.white_velocity_variance` with
     ``weight=``), not as cascaded states."""
-    A, B, c, d, e = model.realise(out)
-    weight = None
-    if weighting is not None:
-        from . import comfort
+    from . import comfort
 
-        weight = comfort._weight_kernel(comfort._params(weighting))
+    A, B, c, d, e = model.realise(out)
+    weight = comfort._weight_kernel(weighting)
     energy = _lti.white_velocity_variance(A, B, c, d, model.delays(v, c), e, weight=weight)
     return 0.5 * level * energy
 
@@ -303,7 +291,9 @@ def _grid_variance(model, out, v, road_class, value, w, weighting):
     at the band's ends came out of cancelling modal sums, whose noise made the head's power law
     look non-decaying (``inf``)."""
     A, B, c, d, e = model.realise(out)
-    gain = _weight_gain(weighting)
+    from . import comfort
+
+    gain = comfort._weight_gain(weighting)
     lo, hi = _GRID_BAND
     count = 2 * math.ceil(math.log10(hi / lo) * _PER_DECADE / 2) + 1  # odd: Simpson
     lnf = np.linspace(math.log(lo), math.log(hi), count)
@@ -443,7 +433,7 @@ def _seat_terms(vehicle, road_class, V, xs, *, seat=None, value="mean"):
     outs = []
     for name, w in (("acceleration", "Wk"), ("pitch_acceleration", "We")):
         c, d, e = model.output_map(_output(model, name, xs))
-        outs.append((c, d, e, comfort._weight_kernel(comfort._params(w))))
+        outs.append((c, d, e, comfort._weight_kernel(w)))
     var = _lti.white_velocity_variances(A, B, outs, model.delays(v, *(o[0] for o in outs)))
     var = [0.5 * level * x for x in var]
     if any(np.any(np.isnan(x)) for x in var):
